@@ -1,4 +1,5 @@
-// rnea allocates nothing on the heap: every operator new in this binary is counted.
+// rnea and the other hot paths allocate nothing on the heap: every malloc in this binary
+// is counted.
 #include "reference/random_robot.hpp"
 #include "support/from_reference.hpp"
 
@@ -108,6 +109,29 @@ TEST(Allocation, CoriolisMatrixOnSevenJointsAllocatesNothing) {
     double checksum = 0;
     for (int repeat = 0; repeat < 10; ++repeat) {
       checksum += geardyn::coriolisMatrix(model, data, q, dq, rotor_model).sum();
+    }
+    EXPECT_EQ(allocations.load() - before, 0) << "mode " << static_cast<int>(rotor_model);
+    EXPECT_TRUE(std::isfinite(checksum));
+  }
+}
+
+TEST(Allocation, RegressorAllocatesNothing) {
+  std::mt19937 rng(10);
+  geardyn_test::RandomRobotOptions options;
+  options.dof = 8;
+  options.tree = true;
+  options.foreign_mount_probability = 0.5;
+  const auto model = geardyn_test::toModel(geardyn_test::randomRobot(rng, options));
+  geardyn::Data<double> data(model);
+  const Eigen::VectorXd q = geardyn_test::randomVector(rng, 8, 2.0);
+  const Eigen::VectorXd dq = geardyn_test::randomVector(rng, 8, 2.0);
+  const Eigen::VectorXd ddq = geardyn_test::randomVector(rng, 8, 2.0);
+  for (const auto rotor_model :
+       {geardyn::RotorModel::Complete, geardyn::RotorModel::Approximate, geardyn::RotorModel::Rigid}) {
+    const long before = allocations.load();
+    double checksum = 0;
+    for (int repeat = 0; repeat < 10; ++repeat) {
+      checksum += geardyn::regressor(model, data, q, dq, ddq, rotor_model).sum();
     }
     EXPECT_EQ(allocations.load() - before, 0) << "mode " << static_cast<int>(rotor_model);
     EXPECT_TRUE(std::isfinite(checksum));

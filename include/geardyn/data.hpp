@@ -31,6 +31,9 @@ template <class Scalar> struct Data {
         composite_mass(dof + 1, Scalar(0)),
         composite_first_moment(dof + 1, Vector3<Scalar>::Zero()),
         composite_inertia(dof + 1, Matrix3<Scalar>::Zero()),
+        regressor(MatrixX<Scalar>::Zero(dof, kParametersPerJoint * dof)),
+        axis_direction(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)),
+        axis_moment(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)),
         aba_workspace(model) {}
 
   /// The number of joints of the model this workspace was made for.
@@ -60,13 +63,21 @@ template <class Scalar> struct Data {
   // ---- massMatrix, energies and forwardDynamics workspace (dynamics.hpp) ----
   /// ṗ_i: velocity of the origin of frame i (kineticEnergy).
   std::vector<Vector3<Scalar>> velocity;
-  /// Placement of frame i in the base frame (potentialEnergy).
+  /// Placement of frame i in the base frame (potentialEnergy, regressor).
   std::vector<Placement<Scalar>> world;
   /// Composite rigid body of the subtree of link i, about the origin of frame i, in
   /// frame i: mass, first moment, inertia (massMatrix).
   std::vector<Scalar> composite_mass;
   std::vector<Vector3<Scalar>> composite_first_moment;
   std::vector<Matrix3<Scalar>> composite_inertia;
+  // ---- end ----
+
+  // ---- regressor (regressor.hpp) ----
+  /// Y(q, q̇, q̈) of the last regressor call: n × 11n, τ = Y π (eqs 32–34).
+  MatrixX<Scalar> regressor;
+  /// Joint i's axis in the base frame as a line: its direction and its moment p_i × z_i
+  /// (Plücker coordinates; only revolute joints use the moment).
+  Eigen::Matrix<Scalar, 3, Eigen::Dynamic> axis_direction, axis_moment;
   // ---- end ----
 
   // ---- coriolisMatrix workspace ----

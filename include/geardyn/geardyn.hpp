@@ -12,3 +12,4 @@
 #include "geardyn/coriolis.hpp"
 #include "geardyn/aba.hpp"
 #include "geardyn/integrate.hpp"
+#include "geardyn/regressor.hpp"

@@ -13,6 +13,8 @@
 namespace geardyn {
 
 template <class Scalar> class ModelBuilder;
+template <class Scalar> class Model;
+template <class Scalar> Model<Scalar> withParameters(const Model<Scalar>& model, const VectorX<Scalar>& parameters);
 
 namespace detail {
 
@@ -35,6 +37,7 @@ template <class Scalar> struct JointRecord {
   Matrix3<Scalar> inertia_origin;
   int rotor_mount = -1;               ///< the mount of rotor i, -1 without a rotor
   Vector3<Scalar> rotor_axis;         ///< z_m,i in the mount's frame
+  Scalar gear_ratio = Scalar(0);      ///< k_r,i (0 without a rotor)
   Scalar spin_inertia = Scalar(0);    ///< k_r,i I_m,i
   Scalar reflected_inertia = Scalar(0);  ///< k_r,i² I_m,i
   int carried_begin = 0, carried_end = 0;  ///< range of Model::carriedSpins() of link i
@@ -174,6 +177,7 @@ template <class Scalar> class Model {
  private:
   template <class> friend class Model;
   friend class ModelBuilder<Scalar>;
+  friend Model withParameters<Scalar>(const Model& model, const VectorX<Scalar>& parameters);
 
   Model() = default;
 
@@ -209,6 +213,7 @@ template <class Scalar> class Model {
       if (const auto& rotor = rotors_[i]) {
         record.rotor_mount = rotor->mount;
         record.rotor_axis = *rotor->axis;
+        record.gear_ratio = rotor->gear_ratio;
         record.spin_inertia = rotor->gear_ratio * rotor->axial_inertia;
         record.reflected_inertia = rotor->gear_ratio * record.spin_inertia;
       }

@@ -84,6 +84,31 @@ template <class Scalar> Matrix3<Scalar> jointRotation(const JointRecord<Scalar>&
   return R;
 }
 
+/// The forward recursion of eqs 40–43 for link i: ω_i, ω̇_i and p̈_i − g_0 from its
+/// parent's, in frame i, once data.rotation[i] and data.translation[i] are placed.
+template <class Scalar>
+void propagateMotion(const JointRecord<Scalar>& joint, Data<Scalar>& data, int i, const Scalar& qd, const Scalar& qdd) {
+  const Matrix3<Scalar>& R = data.rotation[i];
+  const Vector3<Scalar>& r = data.translation[i];  // r_{i-1,i}, in the parent's frame
+  const Vector3<Scalar>& z = joint.axis;           // z_{i-1} of the paper, seen in frame i
+  // The parent's motion, carried to the origin of frame i and seen in frame i.
+  const Vector3<Scalar>& omega_parent_p = data.omega[joint.parent];
+  const Vector3<Scalar> omega_parent = R.transpose() * omega_parent_p;
+  const Vector3<Scalar> domega_parent = R.transpose() * data.domega[joint.parent];
+  const Vector3<Scalar> ddp_carried = R.transpose() * (data.ddp[joint.parent] + data.domega[joint.parent].cross(r) +
+                                                       omega_parent_p.cross(omega_parent_p.cross(r)));
+  Vector3<Scalar>& omega = data.omega[i];
+  if (joint.type == JointType::Revolute) {
+    omega = omega_parent + qd * z;                                       // (40)
+    data.domega[i] = domega_parent + qdd * z + qd * omega_parent.cross(z);  // (42)
+    data.ddp[i] = ddp_carried;                                           // (43)
+  } else {
+    omega = omega_parent;                                                // (40)
+    data.domega[i] = domega_parent;                                      // (42)
+    data.ddp[i] = ddp_carried + qdd * z + Scalar(2) * qd * omega.cross(z);  // (43)
+  }
+}
+
 /// The Newton–Euler recursion behind rnea, nonlinearEffects and gravity. With kMotion
 /// false, q̇ and q̈ are taken as zero and not read: only gravity (and `external`) act.
 /// Sizes are checked by the callers.
@@ -105,39 +130,19 @@ const VectorX<Scalar>& newtonEuler(const Model<Scalar>& model, Data<Scalar>& dat
   // inertial wrench of augmented link i by itself.
   for (int i = 1; i <= n; ++i) {
     const JointRecord<Scalar>& joint = joints[i];
-    const int parent = joint.parent;
-    const Vector3<Scalar>& z = joint.axis;  // z_{i-1} of the paper, seen in frame i
-    Matrix3<Scalar>& R = data.rotation[i];
-    Vector3<Scalar>& r = data.translation[i];  // r_{i-1,i}, in the parent's frame
-    R = jointRotation(joint, Scalar(q[i - 1]));
-    r = jointTranslation(joint, Scalar(q[i - 1]));
+    data.rotation[i] = jointRotation(joint, Scalar(q[i - 1]));
+    data.translation[i] = jointTranslation(joint, Scalar(q[i - 1]));
 
     Vector3<Scalar>& omega = data.omega[i];
     Vector3<Scalar>& domega = data.domega[i];
     Vector3<Scalar>& ddp = data.ddp[i];
     const Vector3<Scalar>& h = joint.first_moment;
     if constexpr (!kMotion) {
-      ddp = R.transpose() * data.ddp[parent];  // (43) at rest: gravity alone
+      ddp = data.rotation[i].transpose() * data.ddp[joint.parent];  // (43) at rest: gravity alone
       data.f[i] = joint.mass * ddp;            // (35)
       data.mu[i] = h.cross(ddp);               // (38)
     } else {
-      const Scalar qd = dq[i - 1];
-      const Scalar qdd = ddq[i - 1];
-      // The parent's motion, carried to the origin of frame i and seen in frame i.
-      const Vector3<Scalar>& omega_parent_p = data.omega[parent];
-      const Vector3<Scalar> omega_parent = R.transpose() * omega_parent_p;
-      const Vector3<Scalar> domega_parent = R.transpose() * data.domega[parent];
-      const Vector3<Scalar> ddp_carried = R.transpose() * (data.ddp[parent] + data.domega[parent].cross(r) +
-                                                           omega_parent_p.cross(omega_parent_p.cross(r)));
-      if (joint.type == JointType::Revolute) {
-        omega = omega_parent + qd * z;                                     // (40)
-        domega = domega_parent + qdd * z + qd * omega_parent.cross(z);     // (42)
-        ddp = ddp_carried;                                                 // (43)
-      } else {
-        omega = omega_parent;                                              // (40)
-        domega = domega_parent;                                            // (42)
-        ddp = ddp_carried + qdd * z + Scalar(2) * qd * omega.cross(z);     // (43)
-      }
+      propagateMotion(joint, data, i, Scalar(dq[i - 1]), Scalar(ddq[i - 1]));
 
       // Newton (35) and Euler (38) for augmented link i alone, about the origin of frame i
       // rather than its centre of mass: with the first moment m r_C, eq 44 gives

@@ -38,6 +38,32 @@ enum class RotorModel {
   Rigid,
 };
 
+/// The dynamic parameters of joint i (eq 31), in their order within its block
+/// π_i = π[11(i-1), 11i) of the model's parameter vector π: the mass, first moment and
+/// inertia of augmented link i, in frame i, about the origin of frame i (on joint i),
+/// and the axial inertia I_m,i of rotor i (booked to joint i whichever link carries it).
+enum class Parameter {
+  Mass,            ///< m_i
+  FirstMomentX,    ///< m_i p_C,x (the first moment m_i p_C, about the origin of frame i)
+  FirstMomentY,    ///< m_i p_C,y
+  FirstMomentZ,    ///< m_i p_C,z
+  InertiaXX,       ///< Î_xx (Î_i of eq 27, about the origin of frame i)
+  InertiaXY,       ///< Î_xy
+  InertiaXZ,       ///< Î_xz
+  InertiaYY,       ///< Î_yy
+  InertiaYZ,       ///< Î_yz
+  InertiaZZ,       ///< Î_zz
+  RotorInertia,    ///< I_m,i, 0 without a rotor
+};
+
+/// The number of dynamic parameters per joint, 11 (eq 31): π has 11 n entries.
+inline constexpr int kParametersPerJoint = 11;
+
+/// The index in π of parameter `parameter` of joint i (1..n).
+constexpr int parameterIndex(int joint, Parameter parameter) {
+  return kParametersPerJoint * (joint - 1) + static_cast<int>(parameter);
+}
+
 /// A constant rigid placement of a child frame in a parent frame:
 /// p_parent = rotation * p_child + translation.
 template <class Scalar> struct Placement {
