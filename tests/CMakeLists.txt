@@ -73,6 +73,17 @@ if(TARGET geardyn-cli)
 endif()
 # ---- end of the geardyn tool ----------------------------------------------------
 
+# ---- The identification example (tests/examples/identify_test.cmake) -------------
+# Runs geardyn-identify and checks its claims: the complete model's estimates within 4
+# standard deviations of the truth, the usual model's biased and worse on validation.
+if(GEARDYN_BUILD_EXAMPLES AND TARGET geardyn::urdf)
+  add_test(NAME identify_example
+    COMMAND "${CMAKE_COMMAND}" "-DIDENTIFY=$<TARGET_FILE:geardyn-identify>"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/examples/identify_test.cmake")
+  set_tests_properties(identify_example PROPERTIES TIMEOUT 120)
+endif()
+# ---- end of the identification example ------------------------------------------
+
 # ---- README example -----------------------------------------------------------
 # The program in README.md between the readme-example markers must build and
 # exit 0 (see cmake/geardynReadmeExample.cmake for the format).
