@@ -31,6 +31,7 @@ template <class Scalar> struct Data {
         composite_mass(dof + 1, Scalar(0)),
         composite_first_moment(dof + 1, Vector3<Scalar>::Zero()),
         composite_inertia(dof + 1, Matrix3<Scalar>::Zero()),
+        motion_subspace(Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, dof + 1)),
         regressor(MatrixX<Scalar>::Zero(dof, kParametersPerJoint * dof)),
         axis_direction(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)),
         axis_moment(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)),
@@ -63,13 +64,16 @@ template <class Scalar> struct Data {
   // ---- massMatrix, energies and forwardDynamics workspace (dynamics.hpp) ----
   /// ṗ_i: velocity of the origin of frame i (kineticEnergy).
   std::vector<Vector3<Scalar>> velocity;
-  /// Placement of frame i in the base frame (potentialEnergy, regressor).
+  /// Placement of frame i in the base frame (potentialEnergy, regressor, massMatrix).
   std::vector<Placement<Scalar>> world;
   /// Composite rigid body of the subtree of link i, about the origin of frame i, in
   /// frame i: mass, first moment, inertia (massMatrix).
   std::vector<Scalar> composite_mass;
   std::vector<Vector3<Scalar>> composite_first_moment;
   std::vector<Matrix3<Scalar>> composite_inertia;
+  /// S_i: joint i's motion at unit rate in the base frame, [a_i; p_i × a_i] (revolute) or
+  /// [0; a_i] (prismatic), a_i its axis, p_i the origin of frame i (massMatrix).
+  Eigen::Matrix<Scalar, 6, Eigen::Dynamic> motion_subspace;
   // ---- end ----
 
   // ---- regressor (regressor.hpp) ----

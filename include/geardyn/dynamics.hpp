@@ -43,13 +43,25 @@ template <class Scalar> void solveByCholesky(MatrixX<Scalar>& factor, VectorX<Sc
   factor.template triangularView<Eigen::Lower>().transpose().solveInPlace(b);
 }
 
-/// Whether link `candidate` is `link` or one of its ancestors.
-template <class Scalar>
-bool isAncestorOrSelf(const std::vector<JointRecord<Scalar>>& joints, int candidate, int link) {
-  for (int l = link; l > 0; l = joints[l].parent) {
-    if (l == candidate) return true;
-  }
-  return false;
+/// R S Rᵀ for a symmetric S, from T = S Rᵀ: the six entries R_aᵀ T_b on and above the
+/// diagonal (R_a row a of R, T_b column b of T), mirrored: 45 multiplications, not 54.
+template <class Scalar> Matrix3<Scalar> rotateSymmetric(const Matrix3<Scalar>& R, const Matrix3<Scalar>& S) {
+  Matrix3<Scalar> T;
+  T.noalias() = S * R.transpose();
+  Matrix3<Scalar> rotated;
+  rotated(0, 0) = R.row(0).dot(T.col(0));
+  rotated(1, 1) = R.row(1).dot(T.col(1));
+  rotated(2, 2) = R.row(2).dot(T.col(2));
+  rotated(0, 1) = rotated(1, 0) = R.row(0).dot(T.col(1));
+  rotated(0, 2) = rotated(2, 0) = R.row(0).dot(T.col(2));
+  rotated(1, 2) = rotated(2, 1) = R.row(1).dot(T.col(2));
+  return rotated;
+}
+
+/// M times joint i's axis: for an axis along e_k, ± column k of M.
+template <class Scalar> Vector3<Scalar> timesAxis(const JointRecord<Scalar>& joint, const Matrix3<Scalar>& M) {
+  if (joint.axis_kind == AxisKind::General) return M * joint.axis;
+  return joint.axis_sign * M.col(static_cast<int>(joint.axis_kind));
 }
 
 }  // namespace detail
@@ -67,10 +79,33 @@ const MatrixX<Scalar>& massMatrix(const Model<Scalar>& model, Data<Scalar>& data
   const int n = model.dof();
   detail::checkData(model, data, "massMatrix");
   detail::checkVector<Scalar>(q, n, "massMatrix", "q");
-  detail::placeJoints(model, data, q);
   const auto& joints = model.jointRecords();
   MatrixX<Scalar>& B = data.mass_matrix;
-  B.setZero();  // entries of joints on different branches stay zero
+  data.world[0] = Placement<Scalar>();
+
+  // Forward, i = 1..n: placement of frame i in its parent's frame and in the base frame,
+  // and joint i's motion at unit rate in the base frame, S_i = [a_i; p_i × a_i] for a
+  // revolute axis a_i through the origin p_i of frame i, [0; a_i] for a prismatic one
+  // (Plücker coordinates about the base origin, as in coriolis.hpp).
+  for (int i = 1; i <= n; ++i) {
+    const detail::JointRecord<Scalar>& joint = joints[i];
+    const Placement<Scalar>& parent_pose = data.world[joint.parent];
+    Placement<Scalar>& pose = data.world[i];
+    data.rotation[i] = detail::jointRotation(joint, Scalar(q[i - 1]));
+    data.translation[i] = detail::jointTranslation(joint, Scalar(q[i - 1]));
+    pose.rotation.noalias() = parent_pose.rotation * data.rotation[i];
+    pose.translation.noalias() = parent_pose.rotation * data.translation[i];
+    pose.translation += parent_pose.translation;
+    const Vector3<Scalar> axis = detail::timesAxis(joint, pose.rotation);
+    auto S = data.motion_subspace.col(i);
+    if (joint.type == JointType::Revolute) {
+      S.template head<3>() = axis;
+      S.template tail<3>() = pose.translation.cross(axis);
+    } else {
+      S.template head<3>().setZero();
+      S.template tail<3>() = axis;
+    }
+  }
 
   for (int i = 1; i <= n; ++i) {
     data.composite_mass[i] = joints[i].mass;
@@ -79,31 +114,45 @@ const MatrixX<Scalar>& massMatrix(const Model<Scalar>& model, Data<Scalar>& data
   }
   for (int i = n; i >= 1; --i) {
     const detail::JointRecord<Scalar>& joint = joints[i];
+    const Placement<Scalar>& pose = data.world[i];
     const Scalar& m = data.composite_mass[i];
     const Vector3<Scalar>& h = data.composite_first_moment[i];
     const Matrix3<Scalar>& I = data.composite_inertia[i];
-    // The momentum (f, n about the origin of frame i) of the subtree of i moving with
-    // q̇_i = 1, then carried to each ancestor j and projected on its axis: B_ij.
+    // The momentum of the subtree of i moving with q̇_i = 1, in frame i about its origin
+    // (f, n), then in the base frame about the base origin: the wrench [n_O; f_O], the same
+    // for every ancestor j, whose B_ij is S_jᵀ [n_O; f_O].
     Vector3<Scalar> f, n_moment;
     if (joint.type == JointType::Revolute) {
       f = joint.axis.cross(h);
-      n_moment = I * joint.axis;
+      n_moment = detail::timesAxis(joint, I);
     } else {
       f = m * joint.axis;
       n_moment = h.cross(joint.axis);
     }
+    Eigen::Matrix<Scalar, 6, 1> momentum;
+    momentum.template tail<3>().noalias() = pose.rotation * f;
+    momentum.template head<3>().noalias() = pose.rotation * n_moment;
+    momentum.template head<3>() += pose.translation.cross(momentum.template tail<3>());
     // In the complete model rotor i's spin momentum k_r,i I_m,i z_m joins the moment from
     // its mount M on: B_il = k_r,i I_m,i z_mᵀ z_l for each revolute l that turns M (eq 23).
     const bool spin = rotor_model == RotorModel::Complete && joint.rotor_mount > 0;
+    bool spin_added = false;
     for (int j = i;;) {
-      const detail::JointRecord<Scalar>& ancestor = joints[j];
-      if (spin && j == joint.rotor_mount) n_moment += joint.spin_inertia * joint.rotor_axis;
-      B(i - 1, j - 1) = ancestor.type == JointType::Revolute ? n_moment.dot(ancestor.axis) : f.dot(ancestor.axis);
-      B(j - 1, i - 1) = B(i - 1, j - 1);
-      if (ancestor.parent == 0) break;
-      f = data.rotation[j] * f;
-      n_moment = data.rotation[j] * n_moment + data.translation[j].cross(f);
-      j = ancestor.parent;
+      const int parent = joints[j].parent;
+      if (spin && j == joint.rotor_mount) {
+        momentum.template head<3>() += joint.spin_inertia * (data.world[j].rotation * joint.rotor_axis);
+        spin_added = true;
+      }
+      const Scalar entry = data.motion_subspace.col(j).dot(momentum);
+      B(j - 1, i - 1) = entry;
+      B(i - 1, j - 1) = entry;
+      // Joints λ(j) + 1 .. j − 1 are on other branches than i: they share no body with it.
+      if (j - 1 > parent) {
+        B.col(i - 1).segment(parent, j - 1 - parent).setZero();
+        B.row(i - 1).segment(parent, j - 1 - parent).setZero();
+      }
+      if (parent == 0) break;
+      j = parent;
     }
     if (rotor_model != RotorModel::Rigid && joint.rotor_mount >= 0) {
       B(i - 1, i - 1) += joint.reflected_inertia;  // ½ k_r,i² I_m,i q̇_i² (eq 23)
@@ -112,35 +161,31 @@ const MatrixX<Scalar>& massMatrix(const Model<Scalar>& model, Data<Scalar>& data
         B(i - 1, i - 1) += joint.spin_inertia * joint.rotor_axis.dot(joint.axis);
       }
     }
-    // Add the subtree of i to its parent's composite body, about the parent's origin:
-    // h' = m r + R h, I' = R I Rᵀ + m S(r)ᵀS(r) + 2 (rᵀRh) 1 − r (Rh)ᵀ − (Rh) rᵀ.
+    // A mount off the path of i to the base (a descendant, another branch): z_m carried
+    // from the mount towards the base, coupling each revolute l on the way (B_il, B_li).
+    if (spin && !spin_added) {
+      const Vector3<Scalar> spin_momentum =
+          joint.spin_inertia * (data.world[joint.rotor_mount].rotation * joint.rotor_axis);
+      for (int l = joint.rotor_mount; l > 0; l = joints[l].parent) {
+        const Scalar coupling = spin_momentum.dot(data.motion_subspace.col(l).template head<3>());
+        B(i - 1, l - 1) += coupling;
+        B(l - 1, i - 1) += coupling;
+      }
+    }
+    // Add the subtree of i to its parent's composite body, about the parent's origin, with
+    // v = m r / 2 + R h: h' = m r + R h, I' = R I Rᵀ + 2 (rᵀv) 1 − r vᵀ − v rᵀ.
     if (joint.parent > 0) {
       const Matrix3<Scalar>& R = data.rotation[i];
       const Vector3<Scalar>& r = data.translation[i];
       const Vector3<Scalar> Rh = R * h;
+      const Vector3<Scalar> v = (Scalar(0.5) * m) * r + Rh;
       data.composite_mass[joint.parent] += m;
       data.composite_first_moment[joint.parent] += m * r + Rh;
-      Matrix3<Scalar> shifted = R * I * R.transpose();
-      shifted.diagonal().array() += m * r.squaredNorm() + Scalar(2) * r.dot(Rh);
-      shifted -= m * r * r.transpose() + r * Rh.transpose() + Rh * r.transpose();
+      Matrix3<Scalar> shifted = detail::rotateSymmetric(R, I);
+      const Matrix3<Scalar> rv = r * v.transpose();
+      shifted -= rv + rv.transpose();
+      shifted.diagonal().array() += Scalar(2) * r.dot(v);
       data.composite_inertia[joint.parent] += shifted;
-    }
-  }
-
-  if (rotor_model != RotorModel::Complete) return B;
-  // Rotors whose mount is not on their joint's path to the base (a descendant, another
-  // branch): z_m carried from the mount towards the base, coupling each revolute l on the way.
-  for (int j = 1; j <= n; ++j) {
-    const detail::JointRecord<Scalar>& joint = joints[j];
-    if (joint.rotor_mount <= 0 || detail::isAncestorOrSelf(joints, joint.rotor_mount, j)) continue;
-    Vector3<Scalar> z_m = joint.rotor_axis;
-    for (int l = joint.rotor_mount; l > 0; l = joints[l].parent) {
-      if (joints[l].type == JointType::Revolute) {
-        const Scalar coupling = joint.spin_inertia * z_m.dot(joints[l].axis);
-        B(j - 1, l - 1) += coupling;
-        B(l - 1, j - 1) += coupling;
-      }
-      z_m = data.rotation[l] * z_m;
     }
   }
   return B;
