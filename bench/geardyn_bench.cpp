@@ -40,42 +40,13 @@ template <class Scalar, RotorModel Mode> void registerRnea(const Robot& robot, c
   });
 }
 
-// B(q) of the complete model (composite rigid bodies plus rotor spin).
-template <RotorModel Mode> void registerMassMatrix(const Robot& robot, const std::string& variant) {
+// One double-precision geardyn call on the bench state; `call` returns what is kept from
+// the optimiser. The rotor model is a constant inside each call, as in user code.
+template <class Call> void registerCall(const char* algorithm, const std::string& variant, const Robot& robot, Call call) {
   auto context = std::make_shared<RneaContext<double>>(robot.model, benchState(robot.description));
-  registerTimed("crba", "geardyn", variant, robot.description, context, [](RneaContext<double>& c) {
-    const Eigen::MatrixXd& B = geardyn::massMatrix(c.model, c.data, c.q, Mode);
-    benchmark::DoNotOptimize(B);
-    benchmark::ClobberMemory();
-  });
-}
-
-// q̈ = B⁻¹ (τ − h): massMatrix, nonlinearEffects and a Cholesky factorisation.
-template <RotorModel Mode> void registerForwardDynamics(const Robot& robot, const std::string& variant) {
-  auto context = std::make_shared<RneaContext<double>>(robot.model, benchState(robot.description));
-  registerTimed("fd", "geardyn", variant, robot.description, context, [](RneaContext<double>& c) {
-    const Eigen::VectorXd& ddq = geardyn::forwardDynamics(c.model, c.data, c.q, c.dq, c.tau, Mode);
-    benchmark::DoNotOptimize(ddq);
-    benchmark::ClobberMemory();
-  });
-}
-
-// C(q, q̇) of the complete model (Christoffel symbols, rotor spin included).
-template <RotorModel Mode> void registerCoriolis(const Robot& robot, const std::string& variant) {
-  auto context = std::make_shared<RneaContext<double>>(robot.model, benchState(robot.description));
-  registerTimed("coriolis", "geardyn", variant, robot.description, context, [](RneaContext<double>& c) {
-    const Eigen::MatrixXd& C = geardyn::coriolisMatrix(c.model, c.data, c.q, c.dq, Mode);
-    benchmark::DoNotOptimize(C);
-    benchmark::ClobberMemory();
-  });
-}
-
-// q̈ by the articulated-body algorithm with the rotor coupling (O(n)).
-template <RotorModel Mode> void registerAba(const Robot& robot, const std::string& variant) {
-  auto context = std::make_shared<RneaContext<double>>(robot.model, benchState(robot.description));
-  registerTimed("fd", "geardyn", variant, robot.description, context, [](RneaContext<double>& c) {
-    const Eigen::VectorXd& ddq = geardyn::aba(c.model, c.data, c.q, c.dq, c.tau, Mode);
-    benchmark::DoNotOptimize(ddq);
+  registerTimed(algorithm, "geardyn", variant, robot.description, context, [call](RneaContext<double>& c) {
+    const auto& result = call(c);
+    benchmark::DoNotOptimize(result);
     benchmark::ClobberMemory();
   });
 }
@@ -100,14 +71,29 @@ void registerGeardynBenchmarks(const Robot& robot) {
   registerRnea<double, RotorModel::Approximate>(robot, "approximate");
   registerRnea<double, RotorModel::Rigid>(robot, "rigid");
   registerRnea<float, RotorModel::Complete>(robot, "complete_float");
-  registerMassMatrix<RotorModel::Complete>(robot, "complete");
-  registerForwardDynamics<RotorModel::Complete>(robot, "complete");
-  registerAba<RotorModel::Complete>(robot, "aba_complete");
-  registerCoriolis<RotorModel::Complete>(robot, "complete");
-  // Not in geardyn yet; register each here when it lands, under the name report.py
-  // already looks for, with the same registerTimed (and add its check to crossCheck):
-  //   rnea/geardyn/complete_fixed/<robot>  a compile-time fixed-size rnea
-  //   regressor/geardyn/complete/<robot>   the regressor (target: <= 3x rnea/geardyn/complete)
+  using Context = RneaContext<double>;
+  // B(q): composite rigid bodies plus rotor spin.
+  registerCall("crba", "complete", robot, [](Context& c) -> const auto& {
+    return geardyn::massMatrix(c.model, c.data, c.q, RotorModel::Complete);
+  });
+  // q̈ = B⁻¹ (τ − h): massMatrix, nonlinearEffects and a Cholesky factorisation.
+  registerCall("fd", "complete", robot, [](Context& c) -> const auto& {
+    return geardyn::forwardDynamics(c.model, c.data, c.q, c.dq, c.tau, RotorModel::Complete);
+  });
+  // q̈ by the articulated-body algorithm with the rotor coupling (O(n)).
+  registerCall("fd", "aba_complete", robot, [](Context& c) -> const auto& {
+    return geardyn::aba(c.model, c.data, c.q, c.dq, c.tau, RotorModel::Complete);
+  });
+  // C(q, q̇): Christoffel symbols, rotor spin included.
+  registerCall("coriolis", "complete", robot, [](Context& c) -> const auto& {
+    return geardyn::coriolisMatrix(c.model, c.data, c.q, c.dq, RotorModel::Complete);
+  });
+  // Y(q, q̇, q̈) with τ = Y π, 11 parameters per joint.
+  registerCall("regressor", "complete", robot, [](Context& c) -> const auto& {
+    return geardyn::regressor(c.model, c.data, c.q, c.dq, c.ddq, RotorModel::Complete);
+  });
+  // Not in geardyn: a compile-time fixed-size rnea (report.py would show it as
+  // rnea/geardyn/complete_fixed/<robot>).
 }
 
 int crossCheck(const std::vector<Robot>& robots, std::ostream& log) {

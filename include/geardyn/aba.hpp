@@ -22,12 +22,6 @@ namespace articulated {
 template <class Scalar> using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
 template <class Scalar> using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
 
-template <class Scalar> Matrix3<Scalar> skew(const Vector3<Scalar>& r) {
-  Matrix3<Scalar> S;
-  S << Scalar(0), -r.z(), r.y(), r.z(), Scalar(0), -r.x(), -r.y(), r.x(), Scalar(0);
-  return S;
-}
-
 /// m × n, the spatial cross product of two motions (A2).
 template <class Scalar> Vector6<Scalar> crossMotion(const Vector6<Scalar>& m, const Vector6<Scalar>& n) {
   Vector6<Scalar> out;

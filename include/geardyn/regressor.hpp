@@ -152,44 +152,49 @@ const MatrixX<Scalar>& regressor(const Model<Scalar>& model, Data<Scalar>& data,
     data.axis_moment.col(i) = world.translation.cross(data.axis_direction.col(i));
 
     // The wrench [f; μ] of augmented link i alone, about the origin of frame i, per unit
-    // parameter: f = m p̈ + ω̇ × h + ω × (ω × h) (35, 44) and μ = Î ω̇ + ω × Î ω + h × p̈ (38).
-    Eigen::Matrix<Scalar, 6, kParametersPerJoint - 1> wrench;
-    wrench.setZero();
-    wrench.col(0).template head<3>() = ddp;
-    for (int k = 0; k < 3; ++k) {
-      const Vector3<Scalar> e = Vector3<Scalar>::Unit(k);
-      wrench.col(1 + k).template head<3>() = domega.cross(e) + omega.cross(omega.cross(e));
-      wrench.col(1 + k).template tail<3>() = e.cross(ddp);
-    }
-    // Î = Σ Î_ab E_ab over the six entries xx, xy, xz, yy, yz, zz (E_ab symmetric).
+    // parameter: f = m p̈ + ω̇ × h + ω × (ω × h) = m p̈ + G h (35, 44) and
+    // μ = Î ω̇ + ω × Î ω + h × p̈ (38). Column k of `inertia_moment` is μ for Î = E_k, the
+    // symmetric unit tensor of entry k (xx, xy, xz, yy, yz, zz).
+    const Matrix3<Scalar> G = detail::skew(domega) + detail::skew(omega) * detail::skew(omega);
+    Eigen::Matrix<Scalar, 3, 6> inertia_moment;
     static constexpr int kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
     for (int k = 0; k < 6; ++k) {
-      Matrix3<Scalar> E = Matrix3<Scalar>::Zero();
-      E(kRow[k], kCol[k]) = E(kCol[k], kRow[k]) = Scalar(1);
-      wrench.col(4 + k).template tail<3>() = E * domega + omega.cross(E * omega);
+      const int a = kRow[k], b = kCol[k];
+      Vector3<Scalar> E_domega = Vector3<Scalar>::Zero(), E_omega = Vector3<Scalar>::Zero();
+      E_domega[a] = domega[b];
+      E_domega[b] = domega[a];
+      E_omega[a] = omega[b];
+      E_omega[b] = omega[a];
+      inertia_moment.col(k) = E_domega + omega.cross(E_omega);
     }
 
-    // Joint j = i and each ancestor takes the share S_jᵀ [f; μ], S_j its axis seen from the
-    // origin of frame i in frame i: [z_j × (p_i − p_j); z_j] revolute, [z_j; 0] prismatic.
-    // A rotor s carried by link i adds its spin moment k_r,s (q̈_s z_m + q̇_s ω_i × z_m) per
-    // unit I_m,s (eq 38's last terms) to every revolute share.
+    // Joint j = i and each ancestor takes the share S_jᵀ [f; μ], S_j = [v; w] its axis seen
+    // from the origin of frame i in frame i: [z_j × (p_i − p_j); z_j] revolute (for j = i,
+    // [0; z_i]), [z_j; 0] prismatic. A rotor s carried by link i adds its spin moment
+    // k_r,s (q̈_s z_m + q̇_s ω_i × z_m) per unit I_m,s (eq 38's last terms) to every revolute share.
     const Matrix3<Scalar> to_frame_i = world.rotation.transpose();
     for (int j = i; j > 0; j = joints[j].parent) {
-      const Vector3<Scalar> direction = to_frame_i * data.axis_direction.col(j);
-      auto row = Y.row(j - 1).template segment<kParametersPerJoint - 1>(parameterIndex(i, Parameter::Mass));
-      if (joints[j].type == JointType::Prismatic) {
-        row.noalias() = direction.transpose() * wrench.template topRows<3>();
-        continue;
+      const bool revolute = joints[j].type == JointType::Revolute;
+      Vector3<Scalar> v = Vector3<Scalar>::Zero(), w = Vector3<Scalar>::Zero();
+      if (!revolute) {
+        v = to_frame_i * data.axis_direction.col(j);
+      } else if (j == i) {
+        w = joint.axis;
+      } else {
+        w = to_frame_i * data.axis_direction.col(j);
+        v = to_frame_i * (data.axis_direction.col(j).cross(world.translation) + data.axis_moment.col(j));
       }
-      const Vector3<Scalar> velocity =
-          to_frame_i * (data.axis_direction.col(j).cross(world.translation) + data.axis_moment.col(j));
-      row.noalias() = velocity.transpose() * wrench.template topRows<3>() + direction.transpose() * wrench.template bottomRows<3>();
+      auto row = Y.row(j - 1).template segment<kParametersPerJoint - 1>(parameterIndex(i, Parameter::Mass));
+      row[0] = v.dot(ddp);
+      row.template segment<3>(1) = G.transpose() * v + ddp.cross(w);
+      if (!revolute) continue;
+      row.template segment<6>(4) = inertia_moment.transpose() * w;
       if (rotor_model != RotorModel::Complete) continue;
       for (int k = joint.carried_begin; k < joint.carried_end; ++k) {
         const detail::CarriedSpin<Scalar>& spin = spins[k];
         const Scalar k_r = joints[spin.joint].gear_ratio;
         const Vector3<Scalar> moment = k_r * (ddq[spin.joint - 1] * spin.axis + dq[spin.joint - 1] * omega.cross(spin.axis));
-        Y(j - 1, parameterIndex(spin.joint, Parameter::RotorInertia)) += direction.dot(moment);
+        Y(j - 1, parameterIndex(spin.joint, Parameter::RotorInertia)) += w.dot(moment);
       }
     }
   }

@@ -43,6 +43,13 @@ void checkMotion(const Model<Scalar>& model, const Data<Scalar>& data, const Eig
   checkVector<Scalar>(ddq, model.dof(), function, "ddq");
 }
 
+/// S(r), the matrix of the cross product: S(r) b = r × b.
+template <class Scalar> Matrix3<Scalar> skew(const Vector3<Scalar>& r) {
+  Matrix3<Scalar> S;
+  S << Scalar(0), -r.z(), r.y(), r.z(), Scalar(0), -r.x(), -r.y(), r.x(), Scalar(0);
+  return S;
+}
+
 /// r_{λ(i),i}(q_i): the origin of frame i in its parent's frame (moved along the axis by a
 /// prismatic joint).
 template <class Scalar> Vector3<Scalar> jointTranslation(const JointRecord<Scalar>& joint, const Scalar& q) {
