@@ -137,22 +137,27 @@ const MatrixX<Scalar>& massMatrix(const Model<Scalar>& model, Data<Scalar>& data
     // its mount M on: B_il = k_r,i I_m,i z_mᵀ z_l for each revolute l that turns M (eq 23).
     const bool spin = rotor_model == RotorModel::Complete && joint.rotor_mount > 0;
     bool spin_added = false;
-    for (int j = i;;) {
-      const int parent = joints[j].parent;
-      if (spin && j == joint.rotor_mount) {
-        momentum.template head<3>() += joint.spin_inertia * (data.world[j].rotation * joint.rotor_axis);
+    // The ancestors of i come in runs of consecutive joints, each the parent of the next
+    // (a chain is one run): the entries of a run [first, last] are S_runᵀ [n_O; f_O]. A run
+    // starts at the mount, where the spin joins.
+    for (int last = i; last > 0;) {
+      if (spin && last == joint.rotor_mount) {
+        momentum.template head<3>() += joint.spin_inertia * (data.world[last].rotation * joint.rotor_axis);
         spin_added = true;
       }
-      const Scalar entry = data.motion_subspace.col(j).dot(momentum);
-      B(j - 1, i - 1) = entry;
-      B(i - 1, j - 1) = entry;
-      // Joints λ(j) + 1 .. j − 1 are on other branches than i: they share no body with it.
-      if (j - 1 > parent) {
-        B.col(i - 1).segment(parent, j - 1 - parent).setZero();
-        B.row(i - 1).segment(parent, j - 1 - parent).setZero();
+      int first = last;
+      while (first > 1 && joints[first].parent == first - 1 && !(spin && first - 1 == joint.rotor_mount)) --first;
+      const int length = last - first + 1;
+      auto column = B.col(i - 1).segment(first - 1, length);
+      column.noalias() = data.motion_subspace.middleCols(first, length).transpose().lazyProduct(momentum);
+      B.row(i - 1).segment(first - 1, length) = column.transpose();
+      // Joints λ(first) + 1 .. first − 1 are on other branches than i: they share no body with it.
+      const int parent = joints[first].parent;
+      if (first - 1 > parent) {
+        B.col(i - 1).segment(parent, first - 1 - parent).setZero();
+        B.row(i - 1).segment(parent, first - 1 - parent).setZero();
       }
-      if (parent == 0) break;
-      j = parent;
+      last = parent;
     }
     if (rotor_model != RotorModel::Rigid && joint.rotor_mount >= 0) {
       B(i - 1, i - 1) += joint.reflected_inertia;  // ½ k_r,i² I_m,i q̇_i² (eq 23)
