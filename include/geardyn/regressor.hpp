@@ -391,9 +391,9 @@ template <class Scalar> struct Identification {
 /// Identifies the base parameters from measured samples: β̂ minimises ‖W β − τ‖ with W the
 /// base regressor Y_b (in base.rotor_model) stacked over the samples, each joint's rows
 /// scaled by its weight. τ is the joint-side torque (friction removed, or modelled by the
-/// caller). @throws std::invalid_argument if a sample's sizes do not match the model
-/// (naming the sample), there are fewer equations than base parameters, or the samples do
-/// not excite every base parameter (W rank deficient).
+/// caller). @throws std::invalid_argument if a sample's sizes do not match the model or it
+/// holds a value that is not finite (naming the sample), there are fewer equations than
+/// base parameters, or the samples do not excite every base parameter (W rank deficient).
 template <class Scalar>
 Identification<Scalar> identify(const Model<Scalar>& model, const BaseParameters<Scalar>& base,
                                 const std::vector<Sample<Scalar>>& samples,
@@ -422,10 +422,16 @@ Identification<Scalar> identify(const Model<Scalar>& model, const BaseParameters
   for (std::size_t s = 0; s < samples.size(); ++s) {
     const Sample<Scalar>& sample = samples[s];
     const std::string name = "identify: sample " + std::to_string(s);
-    detail::checkVector<Scalar>(sample.q, n, name.c_str(), "q");
-    detail::checkVector<Scalar>(sample.dq, n, name.c_str(), "dq");
-    detail::checkVector<Scalar>(sample.ddq, n, name.c_str(), "ddq");
-    detail::checkVector<Scalar>(sample.tau, n, name.c_str(), "tau");
+    const std::pair<const char*, const VectorX<Scalar>*> vectors[] = {
+        {"q", &sample.q}, {"dq", &sample.dq}, {"ddq", &sample.ddq}, {"tau", &sample.tau}};
+    for (const auto& [label, vector] : vectors) {
+      detail::checkVector<Scalar>(*vector, n, name.c_str(), label);
+      for (Eigen::Index k = 0; k < n; ++k) {
+        if (!std::isfinite(double(detail::plainValue((*vector)[k])))) {
+          throw std::invalid_argument(name + ": " + label + "[" + std::to_string(k) + "] is not finite");
+        }
+      }
+    }
     const MatrixX<Scalar>& Y = regressor(model, data, sample.q, sample.dq, sample.ddq, base.rotor_model);
     W.middleRows(s * n, n) = weights.asDiagonal() * Y(Eigen::all, base.independent);
     tau.segment(s * n, n) = weights.asDiagonal() * sample.tau;
