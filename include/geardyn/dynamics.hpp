@@ -43,25 +43,19 @@ template <class Scalar> void solveByCholesky(MatrixX<Scalar>& factor, VectorX<Sc
   factor.template triangularView<Eigen::Lower>().transpose().solveInPlace(b);
 }
 
-/// Adds to the inertia `target` (symmetric) the inertia I of a body about the origin of a
-/// frame placed by (R, r), moved to the origin of the placing frame with v = m r / 2 + R h
-/// (m its mass, h its first moment): R I Rᵀ + 2 (rᵀv) 1 − r vᵀ − v rᵀ. The six entries on
-/// and above the diagonal, from T = I Rᵀ as R_aᵀ T_b (R_a row a of R, T_b column b of T),
-/// mirrored: 45 multiplications for R I Rᵀ, not 54.
-template <class Scalar>
-void addMovedInertia(Matrix3<Scalar>& target, const Matrix3<Scalar>& R, const Vector3<Scalar>& r,
-                     const Matrix3<Scalar>& I, const Vector3<Scalar>& v) {
+/// R S Rᵀ for a symmetric S, from T = S Rᵀ: the six entries R_aᵀ T_b on and above the
+/// diagonal (R_a row a of R, T_b column b of T), mirrored: 45 multiplications, not 54.
+template <class Scalar> Matrix3<Scalar> rotateSymmetric(const Matrix3<Scalar>& R, const Matrix3<Scalar>& S) {
   Matrix3<Scalar> T;
-  T.noalias() = I * R.transpose();
-  const Scalar diagonal_shift = Scalar(2) * r.dot(v);
-  Matrix3<Scalar> moved;
-  moved(0, 0) = R.row(0).dot(T.col(0)) - Scalar(2) * r[0] * v[0] + diagonal_shift;
-  moved(1, 1) = R.row(1).dot(T.col(1)) - Scalar(2) * r[1] * v[1] + diagonal_shift;
-  moved(2, 2) = R.row(2).dot(T.col(2)) - Scalar(2) * r[2] * v[2] + diagonal_shift;
-  moved(0, 1) = moved(1, 0) = R.row(0).dot(T.col(1)) - r[0] * v[1] - v[0] * r[1];
-  moved(0, 2) = moved(2, 0) = R.row(0).dot(T.col(2)) - r[0] * v[2] - v[0] * r[2];
-  moved(1, 2) = moved(2, 1) = R.row(1).dot(T.col(2)) - r[1] * v[2] - v[1] * r[2];
-  target += moved;
+  T.noalias() = S * R.transpose();
+  Matrix3<Scalar> rotated;
+  rotated(0, 0) = R.row(0).dot(T.col(0));
+  rotated(1, 1) = R.row(1).dot(T.col(1));
+  rotated(2, 2) = R.row(2).dot(T.col(2));
+  rotated(0, 1) = rotated(1, 0) = R.row(0).dot(T.col(1));
+  rotated(0, 2) = rotated(2, 0) = R.row(0).dot(T.col(2));
+  rotated(1, 2) = rotated(2, 1) = R.row(1).dot(T.col(2));
+  return rotated;
 }
 
 /// M times joint i's axis: for an axis along e_k, ± column k of M.
@@ -183,15 +177,20 @@ const MatrixX<Scalar>& massMatrix(const Model<Scalar>& model, Data<Scalar>& data
         B(l - 1, i - 1) += coupling;
       }
     }
-    // Add the subtree of i to its parent's composite body, about the parent's origin:
-    // h' = m r + R h and I moved by addMovedInertia.
+    // Add the subtree of i to its parent's composite body, about the parent's origin, with
+    // v = m r / 2 + R h: h' = m r + R h, I' = R I Rᵀ + 2 (rᵀv) 1 − r vᵀ − v rᵀ.
     if (joint.parent > 0) {
       const Matrix3<Scalar>& R = data.rotation[i];
       const Vector3<Scalar>& r = data.translation[i];
       const Vector3<Scalar> Rh = R * h;
+      const Vector3<Scalar> v = (Scalar(0.5) * m) * r + Rh;
       data.composite_mass[joint.parent] += m;
       data.composite_first_moment[joint.parent] += m * r + Rh;
-      detail::addMovedInertia(data.composite_inertia[joint.parent], R, r, I, Vector3<Scalar>((Scalar(0.5) * m) * r + Rh));
+      Matrix3<Scalar> shifted = detail::rotateSymmetric(R, I);
+      const Matrix3<Scalar> rv = r * v.transpose();
+      shifted -= rv + rv.transpose();
+      shifted.diagonal().array() += Scalar(2) * r.dot(v);
+      data.composite_inertia[joint.parent] += shifted;
     }
   }
   return B;
