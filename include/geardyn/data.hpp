@@ -33,8 +33,6 @@ template <class Scalar> struct Data {
         composite_inertia(dof + 1, Matrix3<Scalar>::Zero()),
         motion_subspace(Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, dof + 1)),
         regressor(MatrixX<Scalar>::Zero(dof, kParametersPerJoint * dof)),
-        axis_direction(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)),
-        axis_moment(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)),
         aba_workspace(model) {}
 
   /// The number of joints of the model this workspace was made for.
@@ -72,16 +70,13 @@ template <class Scalar> struct Data {
   std::vector<Vector3<Scalar>> composite_first_moment;
   std::vector<Matrix3<Scalar>> composite_inertia;
   /// S_i: joint i's motion at unit rate in the base frame, [a_i; p_i × a_i] (revolute) or
-  /// [0; a_i] (prismatic), a_i its axis, p_i the origin of frame i (massMatrix).
+  /// [0; a_i] (prismatic), a_i its axis, p_i the origin of frame i (massMatrix, regressor).
   Eigen::Matrix<Scalar, 6, Eigen::Dynamic> motion_subspace;
   // ---- end ----
 
   // ---- regressor (regressor.hpp) ----
   /// Y(q, q̇, q̈) of the last regressor call: n × 11n, τ = Y π (eqs 32–34).
   MatrixX<Scalar> regressor;
-  /// Joint i's axis in the base frame as a line: its direction and its moment p_i × z_i
-  /// (Plücker coordinates; only revolute joints use the moment).
-  Eigen::Matrix<Scalar, 3, Eigen::Dynamic> axis_direction, axis_moment;
   // ---- end ----
 
   // ---- coriolisMatrix workspace ----

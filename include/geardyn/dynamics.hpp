@@ -64,6 +64,27 @@ template <class Scalar> Vector3<Scalar> timesAxis(const JointRecord<Scalar>& joi
   return joint.axis_sign * M.col(static_cast<int>(joint.axis_kind));
 }
 
+/// Frame i in the base frame, data.world[i], and joint i's motion at unit rate there,
+/// data.motion_subspace.col(i) = S_i = [a_i; p_i × a_i] for a revolute axis a_i through the
+/// origin p_i of frame i, [0; a_i] for a prismatic one (Plücker coordinates about the base
+/// origin), once data.rotation[i], data.translation[i] and data.world[λ(i)] are placed.
+template <class Scalar> void placeInBase(const JointRecord<Scalar>& joint, Data<Scalar>& data, int i) {
+  const Placement<Scalar>& parent_pose = data.world[joint.parent];
+  Placement<Scalar>& pose = data.world[i];
+  pose.rotation.noalias() = parent_pose.rotation * data.rotation[i];
+  pose.translation.noalias() = parent_pose.rotation * data.translation[i];
+  pose.translation += parent_pose.translation;
+  const Vector3<Scalar> axis = timesAxis(joint, pose.rotation);
+  auto S = data.motion_subspace.col(i);
+  if (joint.type == JointType::Revolute) {
+    S.template head<3>() = axis;
+    S.template tail<3>() = pose.translation.cross(axis);
+  } else {
+    S.template head<3>().setZero();
+    S.template tail<3>() = axis;
+  }
+}
+
 }  // namespace detail
 
 /// B(q), the inertia matrix of eqs 13–14, of the chosen rotor model: the composite
@@ -89,22 +110,9 @@ const MatrixX<Scalar>& massMatrix(const Model<Scalar>& model, Data<Scalar>& data
   // (Plücker coordinates about the base origin, as in coriolis.hpp).
   for (int i = 1; i <= n; ++i) {
     const detail::JointRecord<Scalar>& joint = joints[i];
-    const Placement<Scalar>& parent_pose = data.world[joint.parent];
-    Placement<Scalar>& pose = data.world[i];
     data.rotation[i] = detail::jointRotation(joint, Scalar(q[i - 1]));
     data.translation[i] = detail::jointTranslation(joint, Scalar(q[i - 1]));
-    pose.rotation.noalias() = parent_pose.rotation * data.rotation[i];
-    pose.translation.noalias() = parent_pose.rotation * data.translation[i];
-    pose.translation += parent_pose.translation;
-    const Vector3<Scalar> axis = detail::timesAxis(joint, pose.rotation);
-    auto S = data.motion_subspace.col(i);
-    if (joint.type == JointType::Revolute) {
-      S.template head<3>() = axis;
-      S.template tail<3>() = pose.translation.cross(axis);
-    } else {
-      S.template head<3>().setZero();
-      S.template tail<3>() = axis;
-    }
+    detail::placeInBase(joint, data, i);
   }
 
   for (int i = 1; i <= n; ++i) {

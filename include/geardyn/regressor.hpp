@@ -6,6 +6,7 @@
 
 #include "geardyn/builder.hpp"
 #include "geardyn/data.hpp"
+#include "geardyn/dynamics.hpp"
 #include "geardyn/model.hpp"
 #include "geardyn/rnea.hpp"
 
@@ -143,13 +144,8 @@ const MatrixX<Scalar>& regressor(const Model<Scalar>& model, Data<Scalar>& data,
     const Vector3<Scalar>& domega = data.domega[i];
     const Vector3<Scalar>& ddp = data.ddp[i];
 
-    // Frame i in the base frame, and joint i's axis there as a line.
-    const Placement<Scalar>& parent_world = data.world[joint.parent];
-    Placement<Scalar>& world = data.world[i];
-    world.rotation.noalias() = parent_world.rotation * data.rotation[i];
-    world.translation = parent_world.translation + parent_world.rotation * data.translation[i];
-    data.axis_direction.col(i) = world.rotation * joint.axis;
-    data.axis_moment.col(i) = world.translation.cross(data.axis_direction.col(i));
+    detail::placeInBase(joint, data, i);  // frame i and joint i's axis S_i in the base frame
+    const Placement<Scalar>& world = data.world[i];
 
     // The wrench [f; μ] of augmented link i alone, about the origin of frame i, per unit
     // parameter: f = m p̈ + ω̇ × h + ω × (ω × h) = m p̈ + G h (35, 44) and
@@ -168,21 +164,21 @@ const MatrixX<Scalar>& regressor(const Model<Scalar>& model, Data<Scalar>& data,
       inertia_moment.col(k) = E_domega + omega.cross(E_omega);
     }
 
-    // Joint j = i and each ancestor takes the share S_jᵀ [f; μ], S_j = [v; w] its axis seen
-    // from the origin of frame i in frame i: [z_j × (p_i − p_j); z_j] revolute (for j = i,
-    // [0; z_i]), [z_j; 0] prismatic. A rotor s carried by link i adds its spin moment
+    // Joint j = i and each ancestor takes the share [v; w]ᵀ [f; μ], with [w; v] its axis S_j
+    // seen from the origin p_i of frame i, in frame i: w = a_j and v = a_j × (p_i − p_j) for a
+    // revolute axis, w = 0 and v = a_j for a prismatic one (for j = i, a_i in frame i is
+    // joint i's axis and p_i lies on it). A rotor s carried by link i adds its spin moment
     // k_r,s (q̈_s z_m + q̇_s ω_i × z_m) per unit I_m,s (eq 38's last terms) to every revolute share.
     const Matrix3<Scalar> to_frame_i = world.rotation.transpose();
     for (int j = i; j > 0; j = joints[j].parent) {
       const bool revolute = joints[j].type == JointType::Revolute;
       Vector3<Scalar> v = Vector3<Scalar>::Zero(), w = Vector3<Scalar>::Zero();
-      if (!revolute) {
-        v = to_frame_i * data.axis_direction.col(j);
-      } else if (j == i) {
-        w = joint.axis;
+      const auto S = data.motion_subspace.col(j);
+      if (j == i) {
+        (revolute ? w : v) = joint.axis;
       } else {
-        w = to_frame_i * data.axis_direction.col(j);
-        v = to_frame_i * (data.axis_direction.col(j).cross(world.translation) + data.axis_moment.col(j));
+        w = to_frame_i * S.template head<3>();
+        v = to_frame_i * (S.template tail<3>() + S.template head<3>().cross(world.translation));
       }
       auto row = Y.row(j - 1).template segment<kParametersPerJoint - 1>(parameterIndex(i, Parameter::Mass));
       row[0] = v.dot(ddp);
