@@ -74,6 +74,17 @@ if(TARGET geardyn-cli)
 endif()
 # ---- end of the geardyn tool ----------------------------------------------------
 
+# ---- Fuzzing regressions (fuzz/, docs/fuzzing.md) -------------------------------------
+# Replays the kept crash inputs fuzz/regressions/ and the seed corpus fuzz/corpus/ through
+# the fuzzers' oracles (fuzz/checks.hpp): each loads or is refused with the documented error.
+if(TARGET geardyn::urdf AND TARGET geardyn_cli_csv)
+  geardyn_add_test(fuzz_regression_test fuzz_regression_test.cpp)
+  target_link_libraries(fuzz_regression_test PRIVATE geardyn::urdf geardyn_cli_csv)
+  target_include_directories(fuzz_regression_test PRIVATE "${PROJECT_SOURCE_DIR}/fuzz")
+  target_compile_definitions(fuzz_regression_test PRIVATE GEARDYN_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
+endif()
+# ---- end of the fuzzing regressions -----------------------------------------------------
+
 # ---- The identification example (tests/examples/identify_test.cmake) -------------
 # Runs geardyn-identify and checks its claims: the complete model's estimates within 4
 # standard deviations of the truth, the usual model's biased and worse on validation.

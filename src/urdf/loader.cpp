@@ -143,7 +143,7 @@ class Loader {
     rejectUnsupportedJoints();
     {
       CapturedMessages messages;
-      model_ = ::urdf::parseURDF(xml);
+      model_ = ::urdf::parseURDF(asTinyXml2ReadIt());
       if (!model_) throw Error(at(source_) + messages.errors());
     }
     placeLinks();
@@ -200,10 +200,22 @@ class Loader {
     }
   }
 
+  // The document as TinyXML2 read it, printed back as well-formed XML, for urdfdom. urdfdom
+  // parses with TinyXML (1), which reads malformed XML differently: it drops a lone '&'
+  // (name="sl&ide" is joint 'slide' to it, 'sl&ide' to TinyXML2, and the two halves of the
+  // loader then disagree on the names), or an invalid character reference. Printed back,
+  // '&' is "&amp;" and both read the same names and numbers.
+  std::string asTinyXml2ReadIt() const {
+    tinyxml2::XMLPrinter printer(nullptr, /*compact=*/true);
+    document_.Print(&printer);
+    return printer.CStr();
+  }
+
   // Joints and structures geardyn cannot model are refused by name and line, before
   // urdfdom (which accepts a link with two parents and then loops).
   void rejectUnsupportedJoints() const {
     std::map<std::string, std::string> parent_joint_of;  // child link -> joint
+    std::map<std::string, const tinyxml2::XMLElement*> joint_of;  // child link -> its <joint>
     for (const auto* joint = robot_->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
       const std::string name = joint->Attribute("name") ? joint->Attribute("name") : "";
       const auto* child = joint->FirstChildElement("child");
@@ -213,6 +225,7 @@ class Loader {
           throw Error(at(source_, joint->GetLineNum()) + "link '" + previous->first + "' is the child of joints '" +
                       previous->second + "' and '" + name + "': closed loops are not supported");
         }
+        joint_of.emplace(child->Attribute("link"), joint);
       }
       const std::string type = joint->Attribute("type") ? joint->Attribute("type") : "";
       const std::string where = at(source_, joint->GetLineNum()) + "joint '" + name + "'";
@@ -222,6 +235,55 @@ class Loader {
       if (joint->FirstChildElement("mimic")) {
         throw Error(where + " mimics another joint: mimic joints are not supported");
       }
+    }
+    rejectLoopsOfLinks(joint_of);
+  }
+
+  // Links that lead back to themselves through their parent joints (p the parent of r and
+  // r of p, or a joint whose parent is its child) are refused before urdfdom: urdfdom
+  // links own their children, so such a loop is never freed (a leak), and with no or two
+  // root links parseURDF fails and leaks it itself.
+  void rejectLoopsOfLinks(const std::map<std::string, const tinyxml2::XMLElement*>& joint_of) const {
+    auto parentOf = [&](const std::string& link) -> const char* {
+      const auto joint = joint_of.find(link);
+      if (joint == joint_of.end()) return nullptr;
+      const auto* parent = joint->second->FirstChildElement("parent");
+      return parent ? parent->Attribute("link") : nullptr;
+    };
+    std::set<std::string> reach_a_root;
+    for (const auto& start : joint_of) {
+      std::vector<std::string> path;  // from start towards the root
+      std::set<std::string> on_path;
+      const char* link = start.first.c_str();
+      while (link && !reach_a_root.count(link) && on_path.insert(link).second) {
+        path.emplace_back(link);
+        link = parentOf(link);
+      }
+      if (link && on_path.count(link)) {
+        // The loop is the part of the path from `link` on, each link the child of the next.
+        const auto first = std::find(path.begin(), path.end(), std::string(link));
+        std::string joints, links;
+        for (auto it = first; it != path.end(); ++it) {
+          const char* joint = joint_of.at(*it)->Attribute("name");
+          joints += (it == first ? "'" : ", '") + std::string(joint ? joint : "") + "'";
+          links += (it == first ? "link '" + *it + "' is the child of '" : ", '" + *it + "' of '") +
+                   (it + 1 == path.end() ? *first : *(it + 1)) + "'";
+        }
+        std::vector<std::string> roots;  // links that are no joint's child
+        for (const auto* element = robot_->FirstChildElement("link"); element;
+             element = element->NextSiblingElement("link")) {
+          const char* name = element->Attribute("name");
+          if (name && !joint_of.count(name)) roots.emplace_back(name);
+        }
+        const std::string loop = (first + 1 == path.end() ? "joint " : "joints ") + joints +
+                                 (first + 1 == path.end() ? " makes" : " make") + " a closed loop (" + links +
+                                 "): closed loops are not supported";
+        throw Error(at(source_, joint_of.at(*first)->GetLineNum()) +
+                    (roots.size() == 1 ? "link '" + *first + "' is not connected to the root link '" + roots.front() +
+                                             "' (a closed loop?): " + loop
+                                       : loop));
+      }
+      reach_a_root.insert(path.begin(), path.end());
     }
   }
 

@@ -1,0 +1,1 @@
+<robot name="r"><link name="w"/><link name="p"/><link name="r"/><joint name="pr" type="fixed"><parent link="p"/><child link="r"/></joint><joint name="rp" type="fixed"><parent link="r"/><child link="p"/></joint></robot>
