@@ -11,15 +11,38 @@
 
 // Every heap allocation goes through malloc, calloc or realloc (Eigen calls malloc
 // directly, operator new calls malloc): glibc lets the executable interpose them.
+// AddressSanitizer (./run sanitize) and ThreadSanitizer bring their own allocator, which
+// these definitions would bypass (ASan would then report every free as a bad free); under
+// them the count comes from the sanitizer's allocation hook instead, which sees every
+// allocation, new, malloc, calloc, realloc and aligned ones alike.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define GEARDYN_TEST_SANITIZER_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define GEARDYN_TEST_SANITIZER_ALLOCATOR 1
+#endif
+#endif
+
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+
+#ifdef GEARDYN_TEST_SANITIZER_ALLOCATOR
+// From the sanitizers' <sanitizer/allocator_interface.h>, which GCC does not ship.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                          void (*free_hook)(const volatile void*));
+
+namespace {
+void countAllocation(const volatile void*, std::size_t) { ++allocations; }
+void ignoreFree(const volatile void*) {}
+const bool hooks_installed = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree) != 0;
+}  // namespace
+#else
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
 }
-
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
 
 extern "C" void* malloc(std::size_t size) {
   ++allocations;
@@ -33,10 +56,14 @@ extern "C" void* realloc(void* pointer, std::size_t size) {
   ++allocations;
   return __libc_realloc(pointer, size);
 }
+#endif
 
 namespace {
 
 TEST(Allocation, CounterSeesAllocations) {
+#ifdef GEARDYN_TEST_SANITIZER_ALLOCATOR
+  ASSERT_TRUE(hooks_installed) << "the sanitizer refused the allocation hook";
+#endif
   const long before = allocations.load();
   Eigen::VectorXd v = Eigen::VectorXd::Zero(7);
   asm volatile("" : : "g"(v.data()) : "memory");  // keep the compiler from eliding the allocation
