@@ -23,6 +23,13 @@ function(geardyn_test_compile_options target)
   endif()
 endfunction()
 
+# The Lagrange oracle (tests/reference/lagrange.hpp) in double precision, compiled once
+# for all the tests that compare against it.
+add_library(geardyn_reference STATIC reference/lagrange.cpp)
+target_link_libraries(geardyn_reference PUBLIC Eigen3::Eigen)
+target_include_directories(geardyn_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+geardyn_test_compile_options(geardyn_reference)
+
 # geardyn_add_test(<name> <source>...)
 # A GoogleTest executable <name> built from <source>s (paths relative to tests/),
 # linked with geardyn and gtest_main, able to #include "reference/...". Each
@@ -33,7 +40,7 @@ function(geardyn_add_test name)
     message(FATAL_ERROR "geardyn_add_test(${name}) needs at least one source file")
   endif()
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE geardyn::geardyn ${GEARDYN_GTEST_MAIN})
+  target_link_libraries(${name} PRIVATE geardyn::geardyn geardyn_reference ${GEARDYN_GTEST_MAIN})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   geardyn_test_compile_options(${name})
   gtest_discover_tests(${name}

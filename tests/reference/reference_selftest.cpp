@@ -1,7 +1,7 @@
-// Self-test of the test oracle (lagrange.hpp): closed forms derived by hand for small
+// Self-test of the test oracle (lagrange.hpp, lagrange_oracle.hpp): closed forms derived by hand for small
 // arms, and structural properties of the Lagrange model on random robots. Nothing
 // here touches geardyn.
-#include "reference/lagrange.hpp"
+#include "reference/lagrange_oracle.hpp"
 #include "reference/random_robot.hpp"
 
 #include <gtest/gtest.h>
