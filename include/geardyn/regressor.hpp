@@ -315,16 +315,16 @@ BaseParameters<Scalar> baseParameters(const Model<Scalar>& model, const BasePara
   // Orthonormal basis of the kept columns, in π's order.
   BaseParameters<Scalar> base;
   base.rotor_model = options.rotor_model;
-  MatrixX<Scalar> basis(W.rows(), 0);
+  MatrixX<Scalar> basis(W.rows(), p);  // its first count() columns are in use
   std::vector<int> dependent;
   for (int c = 0; c < p; ++c) {
     if (!(norms[c] > zero_norm)) continue;
     VectorX<Scalar> residual = W.col(c) / norms[c];
-    for (int pass = 0; pass < 2; ++pass) residual -= basis * (basis.transpose() * residual);
+    const auto orthonormal = basis.leftCols(base.count());
+    for (int pass = 0; pass < 2; ++pass) residual -= orthonormal * (orthonormal.transpose() * residual);
     const Scalar residual_norm = residual.norm();
     if (residual_norm > tolerance) {
-      basis.conservativeResize(Eigen::NoChange, basis.cols() + 1);
-      basis.col(basis.cols() - 1) = residual / residual_norm;
+      basis.col(base.count()) = residual / residual_norm;
       base.independent.push_back(c);
     } else {
       dependent.push_back(c);
