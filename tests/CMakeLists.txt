@@ -23,18 +23,11 @@ function(geardyn_test_compile_options target)
   endif()
 endfunction()
 
-# The Lagrange oracle (tests/reference/lagrange.hpp) in double precision, compiled once
-# for all the tests that compare against it.
-add_library(geardyn_reference STATIC reference/lagrange.cpp)
-target_link_libraries(geardyn_reference PUBLIC Eigen3::Eigen)
-target_include_directories(geardyn_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-geardyn_test_compile_options(geardyn_reference)
-
 # geardyn_add_test(<name> <source>...)
 # A GoogleTest executable <name> built from <source>s (paths relative to tests/),
 # linked with geardyn and gtest_main, able to #include "reference/...". Each
 # TEST() becomes a ctest test named <name>.<Suite>.<Test>, so
-# `ctest -R <name>` runs one file's tests.
+# `ctest -R <name>` runs one executable's tests.
 function(geardyn_add_test name)
   if(NOT ARGN)
     message(FATAL_ERROR "geardyn_add_test(${name}) needs at least one source file")
@@ -49,19 +42,45 @@ function(geardyn_add_test name)
     PROPERTIES TIMEOUT 300)
 endfunction()
 
-# ---- Unit tests: one line per test executable ---------------------------------
+# ---- Unit tests --------------------------------------------------------------------
+# The library's unit tests are one executable, unit_test, compiled as two unity batches
+# (CMake's UNITY_BUILD: each batch is one translation unit that includes its files in
+# turn), so that geardyn's algorithms, Eigen's kernels and the test support code are
+# instantiated once per batch instead of once per file: most of each file's compile
+# time is spent there, under the sanitizers above all (./run sanitize). Each file keeps
+# its helpers in a namespace named after it. Its tests are named unit_test.<Suite>.<Test>
+# (`ctest -R 'unit_test\.Aba\.'`). GEARDYN_UNITY_TESTS=OFF compiles the files one by one,
+# for editing one of them.
+option(GEARDYN_UNITY_TESTS "Compile the unit tests as unity batches" ON)
+set(GEARDYN_UNIT_TEST_BATCH 5)
+geardyn_add_test(unit_test
+  # first batch
+  aba_test.cpp
+  coriolis_test.cpp
+  regressor_test.cpp
+  dynamics_test.cpp
+  properties_test.cpp
+  # second batch
+  limits_test.cpp
+  rnea_reference_test.cpp
+  elbow_test.cpp
+  validation_test.cpp
+  reference/reference_selftest.cpp)
+set_target_properties(unit_test PROPERTIES
+  UNITY_BUILD ${GEARDYN_UNITY_TESTS}
+  UNITY_BUILD_BATCH_SIZE ${GEARDYN_UNIT_TEST_BATCH})
 
-geardyn_add_test(reference_selftest reference/reference_selftest.cpp)
-geardyn_add_test(rnea_reference_test rnea_reference_test.cpp)
-geardyn_add_test(elbow_test elbow_test.cpp)
-geardyn_add_test(properties_test properties_test.cpp)
+# The Lagrange oracle (tests/reference/lagrange.hpp) in double precision, compiled once
+# for all the tests that compare against it. Defined after unit_test so that Ninja, which
+# starts ready jobs in the order of the build file, starts unit_test's two long batches
+# first and fits everything else around them.
+add_library(geardyn_reference STATIC reference/lagrange.cpp)
+target_link_libraries(geardyn_reference PUBLIC Eigen3::Eigen)
+target_include_directories(geardyn_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+geardyn_test_compile_options(geardyn_reference)
+
+# Counts the heap allocations of its whole executable (it interposes malloc): alone.
 geardyn_add_test(allocation_test allocation_test.cpp)
-geardyn_add_test(validation_test validation_test.cpp)
-geardyn_add_test(dynamics_test dynamics_test.cpp)
-geardyn_add_test(aba_test aba_test.cpp)
-geardyn_add_test(coriolis_test coriolis_test.cpp)
-geardyn_add_test(regressor_test regressor_test.cpp)
-geardyn_add_test(limits_test limits_test.cpp)
 # One Model shared by several threads (also built alone under ThreadSanitizer: ./run tsan).
 geardyn_add_test(threads_test threads_test.cpp)
 find_package(Threads REQUIRED)

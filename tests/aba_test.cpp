@@ -17,7 +17,7 @@
 #include <random>
 #include <string>
 
-namespace {
+namespace aba_test {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -423,4 +423,4 @@ TEST(Aba, AutoDiffGivesTheInverseMassMatrix) {
   EXPECT_LT((inverse * B - MatrixXd::Identity(3, 3)).lpNorm<Eigen::Infinity>(), 1e-9);
 }
 
-}  // namespace
+}  // namespace aba_test

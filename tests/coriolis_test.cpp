@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace coriolis_test {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -329,4 +329,4 @@ TEST(Coriolis, AutoDiffDerivativesAgreeWithRnea) {
   }
 }
 
-}  // namespace
+}  // namespace coriolis_test

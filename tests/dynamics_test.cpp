@@ -9,7 +9,7 @@
 
 #include <random>
 
-namespace {
+namespace dynamics_test {
 
 using geardyn::RotorModel;
 using geardyn_test::RefMode;
@@ -179,4 +179,4 @@ TEST(Energy, ConservedUnderGravityWithoutTorques) {
   }
 }
 
-}  // namespace
+}  // namespace dynamics_test

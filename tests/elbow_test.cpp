@@ -9,7 +9,7 @@
 
 #include <random>
 
-namespace {
+namespace elbow_test {
 
 using geardyn::JointType;
 using geardyn::RotorModel;
@@ -121,4 +121,4 @@ TEST(Elbow, CouplingVanishesWhereRotorAxesAreOrthogonalToCarrierRotation) {
   }
 }
 
-}  // namespace
+}  // namespace elbow_test

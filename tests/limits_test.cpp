@@ -13,7 +13,7 @@
 #include <limits>
 #include <random>
 
-namespace {
+namespace limits_test {
 
 using geardyn::JointType;
 using geardyn::RotorModel;
@@ -207,4 +207,4 @@ TEST(Limits, NonFiniteInputsPropagateOrAreRefused) {
   }
 }
 
-}  // namespace
+}  // namespace limits_test

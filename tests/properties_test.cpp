@@ -10,7 +10,7 @@
 
 #include <random>
 
-namespace {
+namespace properties_test {
 
 using geardyn::RotorModel;
 using geardyn_test::RotorBodies;
@@ -226,4 +226,4 @@ TEST(Gravity, WithGravityChangesOnlyGravity) {
   EXPECT_NE(g_model, g_other);
 }
 
-}  // namespace
+}  // namespace properties_test

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace regressor_test {
 
 using geardyn::Parameter;
 using geardyn::RotorModel;
@@ -383,4 +383,4 @@ TEST(Identification, BadInputIsRefusedByName) {
   expectThrowsWith([&] { geardyn::identify(model, base, still, options); }, "1 joint weights, expected");
 }
 
-}  // namespace
+}  // namespace regressor_test

@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-namespace {
+namespace rnea_reference_test {
 
 using geardyn_test::RefMode;
 using geardyn_test::RefRobot;
@@ -138,4 +138,4 @@ TEST(RneaReference, ExternalWrenchesEnterByVirtualWork) {
   }
 }
 
-}  // namespace
+}  // namespace rnea_reference_test

@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-namespace {
+namespace validation_test {
 
 using geardyn::Inertial;
 using geardyn::JointType;
@@ -279,4 +279,4 @@ TEST(Validation, AccessorsRejectBadIndices) {
   expectThrowsWith([&] { model.jointIndex("knee"); }, "no joint named 'knee'");
 }
 
-}  // namespace
+}  // namespace validation_test

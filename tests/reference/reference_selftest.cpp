@@ -16,7 +16,7 @@
 #include <vector>
 
 namespace geardyn_test {
-namespace {
+namespace selftest {
 
 constexpr double kGravity = 9.81;
 constexpr RefMode kAllModes[] = {RefMode::Complete, RefMode::Approximate, RefMode::Rigid};
@@ -576,5 +576,5 @@ TEST(ReferenceInput, RejectsInvalidRobotsAndSizes) {
   EXPECT_THROW(randomRobot(rng, options), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace selftest
 }  // namespace geardyn_test
