@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace fuzz_regression_test {
 
 namespace fs = std::filesystem;
 
@@ -62,4 +62,4 @@ TEST(FuzzSeedCorpus, Urdf) { EXPECT_GE(replay("corpus/urdf", geardyn::fuzz::chec
 
 TEST(FuzzSeedCorpus, Csv) { EXPECT_GE(replay("corpus/csv", geardyn::fuzz::checkCsv, 30), 10); }
 
-}  // namespace
+}  // namespace fuzz_regression_test

@@ -10,7 +10,7 @@
 #include <regex>
 #include <string>
 
-namespace {
+namespace urdf_test {
 
 using geardyn::Inertial;
 using geardyn::JointType;
@@ -471,4 +471,4 @@ TEST(UrdfErrors, PhysicalErrorsNameTheLink) {
   expectError(edited("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 0 0\"/>"), "robot.urdf: joint 3 ('wrist'): axis is zero");
 }
 
-}  // namespace
+}  // namespace urdf_test
