@@ -44,39 +44,36 @@ endfunction()
 
 # ---- Unit tests --------------------------------------------------------------------
 # The library's unit tests are one executable, unit_test, compiled as two unity batches,
-# dynamics and models (CMake's UNITY_BUILD: each batch is one translation unit that includes its files in
-# turn), so that geardyn's algorithms, Eigen's kernels and the test support code are
-# instantiated once per batch instead of once per file: most of each file's compile
-# time is spent there, under the sanitizers above all (./run sanitize). Each file keeps
-# its helpers in a namespace named after it. Its tests are named unit_test.<Suite>.<Test>
-# (`ctest -R 'unit_test\.Aba\.'`). GEARDYN_UNITY_TESTS=OFF compiles the files one by one,
-# for editing one of them.
+# `dynamics` and `models` (CMake's UNITY_BUILD: each batch is one translation unit that
+# includes its files in turn), so that geardyn's algorithms, Eigen's kernels and the test
+# support code are instantiated once per batch instead of once per file: most of each
+# file's compile time is spent there, under the sanitizers above all (./run sanitize).
+# Each file keeps its helpers in a namespace named after it. Its tests are named
+# unit_test.<Suite>.<Test> (`ctest -R 'unit_test\.Aba\.'`). GEARDYN_UNITY_TESTS=OFF
+# compiles the files one by one, for editing one of them.
 option(GEARDYN_UNITY_TESTS "Compile the unit tests as unity batches" ON)
-set(unit_test_batch_dynamics aba_test.cpp coriolis_test.cpp regressor_test.cpp dynamics_test.cpp
+set(unit_test_dynamics aba_test.cpp coriolis_test.cpp regressor_test.cpp dynamics_test.cpp
   properties_test.cpp)
-set(unit_test_batch_models limits_test.cpp rnea_reference_test.cpp elbow_test.cpp validation_test.cpp
+set(unit_test_models limits_test.cpp rnea_reference_test.cpp elbow_test.cpp validation_test.cpp
   reference/reference_selftest.cpp)
+geardyn_add_test(unit_test ${unit_test_dynamics})
 if(TARGET geardyn::urdf)
-  list(APPEND unit_test_batch_models urdf_test.cpp)
-endif()
-if(TARGET geardyn::urdf AND TARGET geardyn_cli_csv)
-  # Replays fuzz/regressions/ and the seed corpus fuzz/corpus/ through the fuzzers'
-  # oracles (fuzz/checks.hpp): each loads or is refused with the documented error.
-  list(APPEND unit_test_batch_models fuzz_regression_test.cpp)
-endif()
-geardyn_add_test(unit_test ${unit_test_batch_dynamics} ${unit_test_batch_models})
-set_target_properties(unit_test PROPERTIES UNITY_BUILD ${GEARDYN_UNITY_TESTS} UNITY_BUILD_MODE GROUP)
-set_source_files_properties(${unit_test_batch_dynamics} PROPERTIES UNITY_GROUP dynamics)
-set_source_files_properties(${unit_test_batch_models} PROPERTIES UNITY_GROUP models)
-if(TARGET geardyn::urdf)
+  list(APPEND unit_test_models urdf_test.cpp)
   target_link_libraries(unit_test PRIVATE geardyn::urdf)
   target_compile_definitions(unit_test PRIVATE GEARDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET geardyn_cli_csv)
+    # Replays fuzz/regressions/ and the seed corpus fuzz/corpus/ through the fuzzers'
+    # oracles (fuzz/checks.hpp): each loads or is refused with the documented error.
+    list(APPEND unit_test_models fuzz_regression_test.cpp)
+    target_link_libraries(unit_test PRIVATE geardyn_cli_csv)
+    target_include_directories(unit_test PRIVATE "${PROJECT_SOURCE_DIR}/fuzz")
+    target_compile_definitions(unit_test PRIVATE GEARDYN_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
+  endif()
 endif()
-if(TARGET geardyn::urdf AND TARGET geardyn_cli_csv)
-  target_link_libraries(unit_test PRIVATE geardyn_cli_csv)
-  target_include_directories(unit_test PRIVATE "${PROJECT_SOURCE_DIR}/fuzz")
-  target_compile_definitions(unit_test PRIVATE GEARDYN_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
-endif()
+target_sources(unit_test PRIVATE ${unit_test_models})
+set_target_properties(unit_test PROPERTIES UNITY_BUILD ${GEARDYN_UNITY_TESTS} UNITY_BUILD_MODE GROUP)
+set_source_files_properties(${unit_test_dynamics} PROPERTIES UNITY_GROUP dynamics)
+set_source_files_properties(${unit_test_models} PROPERTIES UNITY_GROUP models)
 
 # The Lagrange oracle (tests/reference/lagrange.hpp) in double precision, compiled once
 # for all the tests that compare against it. Defined after unit_test so that Ninja, which
@@ -111,7 +108,6 @@ if(TARGET geardyn-cli)
   add_subdirectory(cli)
 endif()
 # ---- end of the geardyn tool ----------------------------------------------------
-
 
 # ---- The identification example (tests/examples/identify_test.cmake) -------------
 # Runs geardyn-identify and checks its claims: the complete model's estimates within 4
