@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstddef>
+#include <random>
+#include <string>
 
 // Every heap allocation goes through malloc, calloc or realloc (Eigen calls malloc
 // directly, operator new calls malloc): glibc lets the executable interpose them.
@@ -70,129 +73,92 @@ TEST(Allocation, CounterSeesAllocations) {
   EXPECT_GT(allocations.load(), before);
 }
 
-TEST(Allocation, RneaOnSevenJointsAllocatesNothing) {
-  std::mt19937 rng(7);
+// A random model of `dof` joints (tests/reference/random_robot.hpp; rotors on any link
+// with the given probability, else on the parent) and three random vectors: q, q̇ and a
+// third (q̈ or τ).
+struct Case {
+  geardyn::Model<double> model;
+  Eigen::VectorXd q, dq, third;
+};
+
+Case randomCase(unsigned seed, int dof, bool tree, double foreign_mount_probability) {
+  std::mt19937 rng(seed);
   geardyn_test::RandomRobotOptions options;
-  options.dof = 7;
-  options.tree = true;
-  const auto model = geardyn_test::toModel(geardyn_test::randomRobot(rng, options));
-  geardyn::Data<double> data(model);
-  const Eigen::VectorXd q = geardyn_test::randomVector(rng, 7, 2.0);
-  const Eigen::VectorXd dq = geardyn_test::randomVector(rng, 7, 2.0);
-  const Eigen::VectorXd ddq = geardyn_test::randomVector(rng, 7, 2.0);
-  const geardyn::Wrenches<double> wrenches = geardyn::Wrenches<double>::Ones(6, 7);
+  options.dof = dof;
+  options.tree = tree;
+  options.foreign_mount_probability = foreign_mount_probability;
+  Case c{geardyn_test::toModel(geardyn_test::randomRobot(rng, options)), {}, {}, {}};
+  c.q = geardyn_test::randomVector(rng, dof, 2.0);
+  c.dq = geardyn_test::randomVector(rng, dof, 2.0);
+  c.third = geardyn_test::randomVector(rng, dof, 2.0);
+  return c;
+}
+
+// Ten calls of `call(rotor_model)`, which returns a checksum of its results, in each of the
+// three rotor models: no heap allocation, and finite results.
+template <class Call> void expectNoAllocation(const Call& call, const std::string& label = "") {
   for (const auto rotor_model :
        {geardyn::RotorModel::Complete, geardyn::RotorModel::Approximate, geardyn::RotorModel::Rigid}) {
     const long before = allocations.load();
     double checksum = 0;
-    for (int repeat = 0; repeat < 10; ++repeat) {
-      checksum += geardyn::rnea(model, data, q, dq, ddq, rotor_model).sum();
-      checksum += geardyn::rnea(model, data, q, dq, ddq, wrenches, rotor_model).sum();
-    }
-    EXPECT_EQ(allocations.load() - before, 0) << "mode " << static_cast<int>(rotor_model);
-    EXPECT_TRUE(std::isfinite(checksum));
+    for (int repeat = 0; repeat < 10; ++repeat) checksum += call(rotor_model);
+    EXPECT_EQ(allocations.load() - before, 0) << "mode " << static_cast<int>(rotor_model) << label;
+    EXPECT_TRUE(std::isfinite(checksum)) << "mode " << static_cast<int>(rotor_model) << label;
   }
 }
 
-}  // namespace
-
-namespace {
+TEST(Allocation, RneaOnSevenJointsAllocatesNothing) {
+  const Case c = randomCase(7, 7, true, 0.3);
+  geardyn::Data<double> data(c.model);
+  const geardyn::Wrenches<double> wrenches = geardyn::Wrenches<double>::Ones(6, 7);
+  expectNoAllocation([&](geardyn::RotorModel rotor_model) {
+    return geardyn::rnea(c.model, data, c.q, c.dq, c.third, rotor_model).sum() +
+           geardyn::rnea(c.model, data, c.q, c.dq, c.third, wrenches, rotor_model).sum();
+  });
+}
 
 TEST(Allocation, DynamicsOnSevenJointsAllocateNothing) {
-  std::mt19937 rng(8);
-  geardyn_test::RandomRobotOptions options;
-  options.dof = 7;
-  const auto model = geardyn_test::toModel(geardyn_test::randomRobot(rng, options));
-  geardyn::Data<double> data(model);
-  const Eigen::VectorXd q = geardyn_test::randomVector(rng, 7, 2.0);
-  const Eigen::VectorXd dq = geardyn_test::randomVector(rng, 7, 2.0);
-  const Eigen::VectorXd tau = geardyn_test::randomVector(rng, 7, 2.0);
-  double checksum = 0;
-  const long before = allocations.load();
-  for (int repeat = 0; repeat < 10; ++repeat) {
-    checksum += geardyn::massMatrix(model, data, q).sum();
-    checksum += geardyn::forwardDynamics(model, data, q, dq, tau).sum();
-    checksum += geardyn::nonlinearEffects(model, data, q, dq).sum();
-    checksum += geardyn::gravity(model, data, q).sum();
-    checksum += geardyn::kineticEnergy(model, data, q, dq) + geardyn::potentialEnergy(model, data, q);
-  }
-  EXPECT_EQ(allocations.load() - before, 0);
-  EXPECT_TRUE(std::isfinite(checksum));
+  const Case c = randomCase(8, 7, false, 0.3);
+  geardyn::Data<double> data(c.model);
+  expectNoAllocation([&](geardyn::RotorModel rotor_model) {
+    return geardyn::massMatrix(c.model, data, c.q, rotor_model).sum() +
+           geardyn::forwardDynamics(c.model, data, c.q, c.dq, c.third, rotor_model).sum() +
+           geardyn::nonlinearEffects(c.model, data, c.q, c.dq, rotor_model).sum() +
+           geardyn::gravity(c.model, data, c.q).sum() + geardyn::kineticEnergy(c.model, data, c.q, c.dq, rotor_model) +
+           geardyn::potentialEnergy(c.model, data, c.q);
+  });
 }
 
 TEST(Allocation, CoriolisMatrixOnSevenJointsAllocatesNothing) {
-  std::mt19937 rng(8);
-  geardyn_test::RandomRobotOptions options;
-  options.dof = 7;
-  options.tree = true;
-  options.foreign_mount_probability = 0.5;
-  const auto model = geardyn_test::toModel(geardyn_test::randomRobot(rng, options));
-  geardyn::Data<double> data(model);
-  const Eigen::VectorXd q = geardyn_test::randomVector(rng, 7, 2.0);
-  const Eigen::VectorXd dq = geardyn_test::randomVector(rng, 7, 2.0);
-  for (const auto rotor_model :
-       {geardyn::RotorModel::Complete, geardyn::RotorModel::Approximate, geardyn::RotorModel::Rigid}) {
-    const long before = allocations.load();
-    double checksum = 0;
-    for (int repeat = 0; repeat < 10; ++repeat) {
-      checksum += geardyn::coriolisMatrix(model, data, q, dq, rotor_model).sum();
-    }
-    EXPECT_EQ(allocations.load() - before, 0) << "mode " << static_cast<int>(rotor_model);
-    EXPECT_TRUE(std::isfinite(checksum));
-  }
+  const Case c = randomCase(8, 7, true, 0.5);
+  geardyn::Data<double> data(c.model);
+  expectNoAllocation([&](geardyn::RotorModel rotor_model) {
+    return geardyn::coriolisMatrix(c.model, data, c.q, c.dq, rotor_model).sum();
+  });
 }
 
 TEST(Allocation, RegressorAllocatesNothing) {
-  std::mt19937 rng(10);
-  geardyn_test::RandomRobotOptions options;
-  options.dof = 8;
-  options.tree = true;
-  options.foreign_mount_probability = 0.5;
-  const auto model = geardyn_test::toModel(geardyn_test::randomRobot(rng, options));
-  geardyn::Data<double> data(model);
-  const Eigen::VectorXd q = geardyn_test::randomVector(rng, 8, 2.0);
-  const Eigen::VectorXd dq = geardyn_test::randomVector(rng, 8, 2.0);
-  const Eigen::VectorXd ddq = geardyn_test::randomVector(rng, 8, 2.0);
-  for (const auto rotor_model :
-       {geardyn::RotorModel::Complete, geardyn::RotorModel::Approximate, geardyn::RotorModel::Rigid}) {
-    const long before = allocations.load();
-    double checksum = 0;
-    for (int repeat = 0; repeat < 10; ++repeat) {
-      checksum += geardyn::regressor(model, data, q, dq, ddq, rotor_model).sum();
-    }
-    EXPECT_EQ(allocations.load() - before, 0) << "mode " << static_cast<int>(rotor_model);
-    EXPECT_TRUE(std::isfinite(checksum));
-  }
+  const Case c = randomCase(10, 8, true, 0.5);
+  geardyn::Data<double> data(c.model);
+  expectNoAllocation([&](geardyn::RotorModel rotor_model) {
+    return geardyn::regressor(c.model, data, c.q, c.dq, c.third, rotor_model).sum();
+  });
 }
 
 TEST(Allocation, AbaAllocatesNothing) {
   // Rotors on the parents (the plain articulated-body algorithm) and on any link (ports),
   // with and without external wrenches.
   for (const double foreign_mount_probability : {0.0, 0.7}) {
-    std::mt19937 rng(9);
-    geardyn_test::RandomRobotOptions options;
-    options.dof = 9;
-    options.tree = true;
-    options.foreign_mount_probability = foreign_mount_probability;
-    const auto model = geardyn_test::toModel(geardyn_test::randomRobot(rng, options));
-    geardyn::Data<double> data(model);
+    const Case c = randomCase(9, 9, true, foreign_mount_probability);
+    geardyn::Data<double> data(c.model);
     EXPECT_EQ(data.aba_workspace.port_joint.empty(), foreign_mount_probability == 0.0);
-    const Eigen::VectorXd q = geardyn_test::randomVector(rng, 9, 2.0);
-    const Eigen::VectorXd dq = geardyn_test::randomVector(rng, 9, 2.0);
-    const Eigen::VectorXd tau = geardyn_test::randomVector(rng, 9, 2.0);
     const geardyn::Wrenches<double> wrenches = geardyn::Wrenches<double>::Ones(6, 9);
-    for (const auto rotor_model :
-         {geardyn::RotorModel::Complete, geardyn::RotorModel::Approximate, geardyn::RotorModel::Rigid}) {
-      const long before = allocations.load();
-      double checksum = 0;
-      for (int repeat = 0; repeat < 10; ++repeat) {
-        checksum += geardyn::aba(model, data, q, dq, tau, rotor_model).sum();
-        checksum += geardyn::aba(model, data, q, dq, tau, wrenches, rotor_model).sum();
-      }
-      EXPECT_EQ(allocations.load() - before, 0)
-          << "mode " << static_cast<int>(rotor_model) << ", foreign mounts " << foreign_mount_probability;
-      EXPECT_TRUE(std::isfinite(checksum));
-    }
+    expectNoAllocation(
+        [&](geardyn::RotorModel rotor_model) {
+          return geardyn::aba(c.model, data, c.q, c.dq, c.third, rotor_model).sum() +
+                 geardyn::aba(c.model, data, c.q, c.dq, c.third, wrenches, rotor_model).sum();
+        },
+        ", foreign mounts " + std::to_string(foreign_mount_probability));
   }
 }
 
