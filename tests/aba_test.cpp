@@ -6,6 +6,7 @@
 #include "reference/random_robot.hpp"
 #include "support/from_reference.hpp"
 #include "support/rnea_columns.hpp"
+#include "support/relative_error.hpp"
 
 #include <geardyn/aba.hpp>
 #include <geardyn/geardyn.hpp>
@@ -29,10 +30,7 @@ constexpr int kRandomModels = 120;
 constexpr double kTolerance = 1e-9;
 const RefMode kModes[] = {RefMode::Complete, RefMode::Approximate, RefMode::Rigid};
 
-// ‖a − b‖∞ / max(‖b‖∞, 1): relative to the size of b, absolute near zero.
-double relativeError(const VectorXd& a, const VectorXd& b) {
-  return (a - b).lpNorm<Eigen::Infinity>() / std::max(b.lpNorm<Eigen::Infinity>(), 1.0);
-}
+using geardyn_test::relativeError;
 
 struct Case {
   RefRobot robot;

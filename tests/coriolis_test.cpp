@@ -8,6 +8,7 @@
 #include "reference/random_robot.hpp"
 #include "support/from_reference.hpp"
 #include "support/rnea_columns.hpp"
+#include "support/relative_error.hpp"
 
 #include <geardyn/coriolis.hpp>
 #include <geardyn/geardyn.hpp>
@@ -32,10 +33,7 @@ using geardyn_test::RefRobot;
 constexpr int kRandomModels = 120;
 constexpr double kRelativeTolerance = 1e-9;
 
-// ‖a − b‖max / max(‖b‖max, 1): relative to the size of the entries, absolute near zero.
-double relativeError(const MatrixXd& a, const MatrixXd& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1.0);
-}
+using geardyn_test::relativeError;
 
 struct Case {
   RefRobot robot;

@@ -3,6 +3,7 @@
 #include "reference/lagrange.hpp"
 #include "reference/random_robot.hpp"
 #include "support/from_reference.hpp"
+#include "support/relative_error.hpp"
 
 #include <geardyn/geardyn.hpp>
 #include <gtest/gtest.h>
@@ -37,10 +38,7 @@ Case randomCase(int index) {
   return c;
 }
 
-// ‖a − b‖∞ relative to ‖b‖∞ (absolute below 1).
-template <class A, class B> double relativeError(const A& a, const B& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1.0);
-}
+using geardyn_test::relativeError;
 
 const RefMode kModes[] = {RefMode::Complete, RefMode::Approximate, RefMode::Rigid};
 

@@ -3,6 +3,7 @@
 #include "reference/random_robot.hpp"
 #include "support/from_reference.hpp"
 #include "support/rnea_columns.hpp"
+#include "support/relative_error.hpp"
 
 #include <geardyn/geardyn.hpp>
 #include <gtest/gtest.h>
@@ -37,9 +38,7 @@ Case randomCase(int index, int dof = 0) {
   return c;
 }
 
-double relativeError(const VectorXd& a, const VectorXd& b) {
-  return (a - b).lpNorm<Eigen::Infinity>() / std::max(b.lpNorm<Eigen::Infinity>(), 1.0);
-}
+using geardyn_test::relativeError;
 
 VectorXd rneaOf(const geardyn::Model<double>& model, const Case& c, RotorModel rotor_model) {
   geardyn::Data<double> data(model);

@@ -6,6 +6,7 @@
 #include "reference/random_robot.hpp"
 #include "support/elbow_model.hpp"
 #include "support/from_reference.hpp"
+#include "support/relative_error.hpp"
 
 #include <geardyn/geardyn.hpp>
 #include <gtest/gtest.h>
@@ -45,10 +46,7 @@ Case randomCase(int index, double foreign_mount_probability = 0.3) {
   return c;
 }
 
-// ‖a − b‖∞ relative to ‖b‖∞ (absolute below 1).
-template <class A, class B> double relativeError(const A& a, const B& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1.0);
-}
+using geardyn_test::relativeError;
 
 // Whether link a is link b or one of its ancestors.
 bool isAncestorOrSelf(const geardyn::Model<double>& model, int a, int b) {

@@ -3,6 +3,7 @@
 #include "reference/lagrange.hpp"
 #include "reference/random_robot.hpp"
 #include "support/from_reference.hpp"
+#include "support/relative_error.hpp"
 
 #include <geardyn/geardyn.hpp>
 #include <gtest/gtest.h>
@@ -18,10 +19,7 @@ using geardyn_test::RefRobot;
 constexpr int kRandomModels = 120;
 constexpr double kRelativeTolerance = 1e-9;
 
-// ‖a − b‖∞ / max(‖b‖∞, 1): relative to the size of the torques, absolute near zero.
-double relativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return (a - b).lpNorm<Eigen::Infinity>() / std::max(b.lpNorm<Eigen::Infinity>(), 1.0);
-}
+using geardyn_test::relativeError;
 
 geardyn_test::RandomRobotOptions optionsFor(int index, std::mt19937& rng) {
   geardyn_test::RandomRobotOptions options;
