@@ -21,9 +21,8 @@ using Eigen::VectorXd;
 using LongModel = geardyn::Model<long double>;
 using LongVector = geardyn::VectorX<long double>;
 
-double uniform(std::mt19937& rng, double low, double high) {
-  return std::uniform_real_distribution<double>(low, high)(rng);
-}
+using geardyn_test::randomVector;
+using geardyn_test::detail::uniform;  // reference/random_robot.hpp
 
 Eigen::Vector3d unitVector(std::mt19937& rng) {
   return Eigen::Vector3d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)).normalized();
@@ -52,8 +51,6 @@ geardyn::Model<double> chain(int n, std::mt19937& rng, double gear_ratio, double
   }
   return builder.build();
 }
-
-VectorXd randomVector(std::mt19937& rng, int n, double scale) { return geardyn_test::randomVector(rng, n, scale); }
 
 // max_i |a_i − b_i| / ‖b‖∞.
 double relativeError(const VectorXd& a, const LongVector& b) {
