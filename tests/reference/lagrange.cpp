@@ -43,7 +43,7 @@ std::vector<Eigen::MatrixXd> massMatrixPartials(const RefRobot& robot, const Eig
 //   C_ij = sum_k Gamma_ijk qd_k,  Gamma_ijk = 1/2 (db_ij/dq_k + db_ik/dq_j - db_jk/dq_i),
 // the Christoffel symbols of the first kind, for which dB/dt - 2C is skew-symmetric.
 Eigen::MatrixXd coriolisMatrix(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                      RefMode mode) {
+                               RefMode mode) {
   detail::checkSize("qd", qd.size(), robot);
   const std::vector<Eigen::MatrixXd> dB = massMatrixPartials(robot, q, mode);
   const Eigen::Index n = q.size();
@@ -61,14 +61,14 @@ Eigen::MatrixXd coriolisMatrix(const RefRobot& robot, const Eigen::VectorXd& q, 
 
 // Coriolis and centrifugal forces C(q, qd) qd, the second term of eq (16).
 Eigen::VectorXd coriolisVector(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                      RefMode mode) {
+                               RefMode mode) {
   return coriolisMatrix(robot, q, qd, mode) * qd;
 }
 
 // Inverse dynamics, eq (19): tau = B(q) qdd + C(q, qd) qd + g(q), joint-side
 // generalised forces without friction.
 Eigen::VectorXd inverseDynamics(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                       const Eigen::VectorXd& qdd, RefMode mode) {
+                                const Eigen::VectorXd& qdd, RefMode mode) {
   detail::checkSize("qdd", qdd.size(), robot);
   return massMatrix(robot, q, mode) * qdd + coriolisVector(robot, q, qd, mode) + gravityVector(robot, q);
 }
@@ -86,7 +86,7 @@ double kineticEnergy(const RefRobot& robot, const Eigen::VectorXd& q, const Eige
 // spins with omega_M + k_r,i qd_i z_m,i (eq 2) in Complete mode, with omega_M
 // otherwise; Approximate mode adds 1/2 k_r,i^2 I_m,i qd_i^2.
 double kineticEnergyFromBodyVelocities(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                              RefMode mode) {
+                                       RefMode mode) {
   using detail::TimeScalar;
   detail::checkSize("qd", qd.size(), robot);
   const Eigen::Index n = q.size();
