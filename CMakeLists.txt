@@ -47,6 +47,7 @@ target_link_libraries(geardyn INTERFACE Eigen3::Eigen)
 
 if(GEARDYN_INSTALL)
   include(geardynPackaging)
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/geardyn)  # BSD-3-Clause
 endif()
 
 if(GEARDYN_BUILD_URDF)
