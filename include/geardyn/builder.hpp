@@ -115,20 +115,26 @@ template <class Scalar> class ModelBuilder {
 
   int dof() const { return model_.dof(); }
 
-  /// Checks that a rigid body is physical, as build() does for every link: finite, mass
-  /// ≥ 0, inertia symmetric and positive definite (or exactly zero: a point mass or a
-  /// massless frame) and realisable (principal moments satisfy the triangle inequality,
-  /// i.e. the second moment ½ tr(I) 1 − I is positive semi-definite).
+  /// Checks that a rigid body is physical, as addJoint and addDHJoint do for every link:
+  /// finite, mass ≥ 0, inertia symmetric, positive semi-definite (a slender rod or a point
+  /// mass is fine) and realisable (principal moments satisfy the triangle inequality),
+  /// each up to round-off (detail::inertiaViolation). With `realisable_only` false, an
+  /// inertia that only fails the last two checks passes.
   /// @throws std::invalid_argument whose message starts with `what`.
-  static void checkInertial(const Inertial<Scalar>& inertial, const std::string& what) {
+  static void checkInertial(const Inertial<Scalar>& inertial, const std::string& what, bool realisable_only = true) {
     if (!finite(inertial.mass) || !finite(inertial.com) || !finite(inertial.inertia)) {
       throw std::invalid_argument(what + " has a value that is not finite");
     }
     if (detail::plainValue(inertial.mass) < Real(0)) {
       throw std::invalid_argument(what + ": negative mass " + toString(inertial.mass));
     }
-    checkInertiaTensor(inertial.inertia, what + ": inertia");
+    checkInertiaTensor(inertial.inertia, what + ": inertia", realisable_only);
   }
+
+  /// Lets addJoint and addDHJoint accept link inertias that no rigid body has (a negative
+  /// principal moment, the triangle inequality violated), as URDF loaders that only warn
+  /// do. Off by default: such inertias are refused.
+  void acceptUnrealisableInertias(bool accept = true) { accept_unrealisable_inertias_ = accept; }
 
 
   /// Validates the description and returns the model with its augmented links.
@@ -229,7 +235,7 @@ template <class Scalar> class ModelBuilder {
       model_.inertials_.push_back(toLinkFrame(inertial, description_frame));
       model_.rotors_.emplace_back();
       model_.limits_.emplace_back();
-      checkInertial(model_.inertials_.back(), linkLabel(model_, i) + ": inertial");
+      checkInertial(model_.inertials_.back(), linkLabel(model_, i) + ": inertial", !accept_unrealisable_inertias_);
     } catch (...) {
       rollback(i);
       throw;
@@ -275,43 +281,20 @@ template <class Scalar> class ModelBuilder {
     return axis / norm;
   }
 
-  static void checkInertiaTensor(const Matrix3<Scalar>& inertia, const std::string& what) {
-    const Real scale = detail::plainValue(inertia.cwiseAbs().maxCoeff());
-    if (scale == Real(0)) return;
-    const Real tol = tolerance() * scale;
-    if (detail::plainValue((inertia - inertia.transpose()).cwiseAbs().maxCoeff()) > tol) {
-      throw std::invalid_argument(what + " is not symmetric");
-    }
+  static void checkInertiaTensor(const Matrix3<Scalar>& inertia, const std::string& what, bool realisable_only) {
     Eigen::Matrix<Real, 3, 3> tensor;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) tensor(r, c) = detail::plainValue(inertia(r, c));
     }
-    // Sylvester's criterion on the leading minors.
-    const Real minor1 = tensor(0, 0);
-    const Real minor2 = tensor.template topLeftCorner<2, 2>().determinant();
-    const Real minor3 = tensor.determinant();
-    if (!(minor1 > tol && minor2 > tol * scale && minor3 > tol * scale * scale)) {
-      throw std::invalid_argument(what + " is not positive definite");
+    const Real scale = tensor.cwiseAbs().maxCoeff();
+    if (scale == Real(0)) return;
+    if ((tensor - tensor.transpose()).cwiseAbs().maxCoeff() > tolerance() * scale) {
+      throw std::invalid_argument(what + " is not symmetric");
     }
-    const Eigen::Matrix<Real, 3, 3> second_moment =
-        Real(0.5) * tensor.trace() * Eigen::Matrix<Real, 3, 3>::Identity() - tensor;
-    if (!positiveSemiDefinite(second_moment, scale)) {
-      throw std::invalid_argument(what + " violates the triangle inequality (no rigid body has these principal moments)");
+    if (!realisable_only) return;
+    if (const std::optional<std::string> violation = detail::inertiaViolation(tensor)) {
+      throw std::invalid_argument(what + ": " + *violation);
     }
-  }
-
-  // All principal minors of a symmetric 3x3 matrix, of order k, are ≥ −tolerance·scale^k.
-  static bool positiveSemiDefinite(const Eigen::Matrix<Real, 3, 3>& m, Real scale) {
-    const Real tol = tolerance() * scale;
-    for (int k = 0; k < 3; ++k) {
-      if (m(k, k) < -tol) return false;
-    }
-    for (int a = 0; a < 3; ++a) {
-      for (int b = a + 1; b < 3; ++b) {
-        if (m(a, a) * m(b, b) - m(a, b) * m(b, a) < -tol * scale) return false;
-      }
-    }
-    return m.determinant() >= -tol * scale * scale;
   }
 
   static std::string toString(const Scalar& x) {
@@ -403,6 +386,7 @@ template <class Scalar> class ModelBuilder {
 
   Model<Scalar> model_;
   std::vector<Frame<Scalar>> added_frames_;
+  bool accept_unrealisable_inertias_ = false;
 };
 
 }  // namespace geardyn

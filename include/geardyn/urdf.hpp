@@ -1,6 +1,6 @@
 /// @file
-/// Loading a Model from URDF, with the gear and rotor data of `<transmission>` elements.
-/// Part of the compiled component `geardyn::urdf`
+/// Loading a Model from URDF, with the gear and rotor data of `<transmission>` elements
+/// and, optionally, of an SRDF file. Part of the compiled component `geardyn::urdf`
 /// (`find_package(geardyn CONFIG REQUIRED COMPONENTS urdf)`); this header does not
 /// include urdfdom or TinyXML2.
 #pragma once
@@ -9,16 +9,84 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace geardyn::urdf {
 
-/// Any problem with a URDF document. The message starts with the document's name (the
-/// file path, or the name given to loadString) and names what is wrong: the XML line of a
-/// syntax error; the joint, link, transmission, attribute and value of a bad element; an
-/// unsupported structure (floating, planar or mimic joints, several roots, loops).
+/// One finding of the loader: the document (file path, or the name given to loadString),
+/// the XML line (0 when there is none), and what is wrong.
+struct Diagnostic {
+  std::string source;
+  int line = 0;
+  std::string message;
+
+  /// "source:line: message", or "source: message" without a line.
+  std::string text() const { return source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message; }
+};
+
+/// The problems that stop a URDF or SRDF document from loading: every one the loader's own
+/// pass over the document finds (up to LoadOptions::max_errors), or what urdfdom reports.
+/// what() is their texts, one per line, each starting with the document's name.
 class Error : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit Error(std::vector<Diagnostic> errors) : std::runtime_error(join(errors)), errors_(std::move(errors)) {}
+  /// One problem, without a line.
+  Error(const std::string& source, const std::string& message) : Error({Diagnostic{source, 0, message}}) {}
+
+  const std::vector<Diagnostic>& diagnostics() const { return errors_; }
+
+ private:
+  static std::string join(const std::vector<Diagnostic>& errors) {
+    std::string text;
+    for (const Diagnostic& error : errors) text += (text.empty() ? "" : "\n") + error.text();
+    return text;
+  }
+  std::vector<Diagnostic> errors_;
+};
+
+/// How to load.
+struct LoadOptions {
+  /// An SRDF file to read as well (empty: none): its `<rotor_params>` give, per joint, the
+  /// rotor inertia I_m (attribute `mass`, as Pinocchio's srdf::loadRotorParameters reads
+  /// it) and the gear ratio k_r; its `<group_state>` elements become
+  /// LoadReport::group_states.
+  std::string srdf;
+  /// Every warning is an error: nothing that the loader would warn about loads.
+  bool strict = false;
+  /// At most this many errors are reported; the last line then says how many more there were.
+  int max_errors = 50;
+};
+
+/// A joint's `<dynamics>`: viscous damping and Coulomb friction. Not part of τ (geardyn
+/// computes the torques of the rigid-body and rotor dynamics); reported so that users
+/// can add them.
+struct JointDynamics {
+  std::string joint;
+  double damping = 0;
+  double friction = 0;
+};
+
+/// An SRDF `<group_state>`: a named configuration of some joints.
+struct GroupState {
+  std::string name;
+  std::string group;
+  /// The values of the model's moving joints it sets, by name, in document order.
+  std::vector<std::pair<std::string, double>> values;
+  /// The joints it names that are not moving joints of the model (fixed joints, a
+  /// floating root joint added by other tools, typos): not applied.
+  std::vector<std::string> ignored;
+};
+
+/// What a load found besides the model.
+struct LoadReport {
+  /// What loaded but deserves a look (ignored transmissions, mimic joints loaded as
+  /// independent joints, unknown tags, inertias that violate the triangle inequality ...).
+  std::vector<Diagnostic> warnings;
+  /// The `<dynamics>` of the moving joints that have one, in model order.
+  std::vector<JointDynamics> dynamics;
+  /// The SRDF's group states, in document order.
+  std::vector<GroupState> group_states;
 };
 
 /// Reads a URDF file into a Model.
@@ -27,16 +95,24 @@ class Error : public std::runtime_error {
 ///   joints are numbered 1..n depth-first from the root, the children of a link in the
 ///   order their joints appear in the document: a serial chain keeps its order.
 /// - revolute and continuous joints become revolute (continuous: no position limits),
-///   prismatic stay prismatic; `<limit>` is kept (Model::limits).
+///   prismatic stay prismatic; `<limit>` is kept (Model::limits). A joint with `<mimic>`
+///   is loaded as an independent joint, with a warning (Pinocchio's default).
 /// - A fixed joint merges its child link into the parent: inertials lumped
 ///   (Huygens–Steiner), the merged link stays addressable as a frame (Model::frame).
-/// - Gear and rotor data come from `<transmission>` (see the README): ROS
-///   `<mechanicalReduction>`, Drake `<drake:gear_ratio>` and `<drake:rotor_inertia>`, and
-///   `<geardyn:rotor>` for the rotor's geometry, mount link and mass.
-/// @throws Error for anything it cannot load exactly.
-Model<double> loadFile(const std::string& path);
+/// - Gear and rotor data come from `<transmission>` (docs/models.md): ROS
+///   `<mechanicalReduction>`, Drake `<drake:gear_ratio>` and `<drake:rotor_inertia>` read
+///   as Drake reads them, and `<geardyn:rotor>` for the rotor's geometry, mount link and
+///   mass; then from the SRDF of LoadOptions::srdf.
+/// - Inertias: positive semi-definite tensors load; one that no rigid body has (a negative
+///   principal moment, or the triangle inequality violated beyond round-off) loads with a
+///   warning naming the link and its principal moments, and is refused when strict.
+///
+/// Warnings go to `report->warnings`; without a report, to std::cerr, one per line.
+/// @throws Error listing every problem found, each with its file and line.
+Model<double> loadFile(const std::string& path, const LoadOptions& options = {}, LoadReport* report = nullptr);
 
-/// As loadFile, from a document held in a string; `source` names it in error messages.
-Model<double> loadString(const std::string& xml, const std::string& source = "<string>");
+/// As loadFile, from a document held in a string; `source` names it in messages.
+Model<double> loadString(const std::string& xml, const std::string& source = "<string>",
+                         const LoadOptions& options = {}, LoadReport* report = nullptr);
 
 }  // namespace geardyn::urdf

@@ -4,7 +4,7 @@
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 
-add_library(geardyn_urdf loader.cpp)
+add_library(geardyn_urdf loader.cpp diagnostics.cpp document_check.cpp transmissions.cpp srdf.cpp)
 add_library(geardyn::urdf ALIAS geardyn_urdf)
 set_target_properties(geardyn_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(geardyn_urdf

@@ -1,6 +1,11 @@
-// The URDF loader: urdfdom for the kinematic tree, one TinyXML2 pass over the same
-// document for line numbers, unsupported joints and the <transmission> elements.
+// The URDF loader: one TinyXML2 pass of its own over the document (document_check.cpp,
+// transmissions.cpp) that reports every problem with its line, then urdfdom for the
+// kinematic tree, fixed-joint lumping, the rotors, and the SRDF (srdf.cpp).
 #include "geardyn/urdf.hpp"
+
+#include "document_check.hpp"
+#include "srdf.hpp"
+#include "transmissions.hpp"
 
 #include "geardyn/builder.hpp"
 
@@ -9,14 +14,11 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <mutex>
-#include <optional>
-#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,40 +26,9 @@
 namespace geardyn::urdf {
 namespace {
 
+using detail::Diagnostics;
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
-
-// Where a message comes from: the document's name and, if known, an XML line.
-std::string at(const std::string& source, int line = 0) {
-  return line > 0 ? source + ":" + std::to_string(line) + ": " : source + ": ";
-}
-
-// A number written in an attribute or element text, parsed strictly: the whole text is one
-// finite decimal number.
-std::optional<double> parseNumber(const std::string& text) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(begin, &end);
-  if (end == begin || errno == ERANGE || !std::isfinite(value)) return std::nullopt;
-  while (*end == ' ' || *end == '\t' || *end == '\n' || *end == '\r') ++end;
-  if (*end != '\0') return std::nullopt;
-  return value;
-}
-
-// Three numbers separated by white space ("x y z").
-std::optional<Vector3> parseVector(const std::string& text) {
-  std::istringstream stream(text);
-  std::string word;
-  std::vector<double> values;
-  while (stream >> word) {
-    const auto value = parseNumber(word);
-    if (!value) return std::nullopt;
-    values.push_back(*value);
-  }
-  if (values.size() != 3) return std::nullopt;
-  return Vector3(values[0], values[1], values[2]);
-}
 
 Placement<double> toPlacement(const ::urdf::Pose& pose) {
   Placement<double> placement;
@@ -135,31 +106,71 @@ struct MovingJoint {
   Placement<double> placement;
 };
 
+// What the document's root element says about the format, if it is not URDF.
+std::string notUrdf(const std::string& root) {
+  if (root == "sdf") return "the root element is <sdf>: this is an SDFormat file, not URDF (geardyn reads URDF)";
+  if (root == "mujoco") return "the root element is <mujoco>: this is an MJCF file, not URDF (geardyn reads URDF)";
+  return "the root element is <" + root + ">, not <robot>: this is not a URDF document";
+}
+
+// A whole file as a string, or an Error naming it.
+std::string readFile(const std::string& path, const std::string& what) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw Error(path, "is a directory, not " + what);
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw Error(path, "cannot open the file");
+  std::ostringstream contents;
+  contents << file.rdbuf();
+  if (file.bad()) throw Error(path, "cannot read the file");
+  return contents.str();
+}
+
 // The document, the urdfdom model built from it, and where everything went.
 class Loader {
  public:
-  Loader(const std::string& xml, std::string source) : source_(std::move(source)) {
+  Loader(const std::string& xml, const std::string& source, const LoadOptions& options)
+      : diagnostics_(source, options), options_(options) {
     parseXml(xml);
-    rejectUnsupportedJoints();
+    index_ = detail::checkDocument(*robot_, diagnostics_);
+    rotors_ = detail::readTransmissions(*robot_, index_, diagnostics_);
+    diagnostics_.throwIfErrors();
     {
       CapturedMessages messages;
       model_ = ::urdf::parseURDF(asTinyXml2ReadIt());
-      if (!model_) throw Error(at(source_) + messages.errors());
+      if (!model_) throw Error(source, messages.errors());
     }
     placeLinks();
   }
 
-  Model<double> build() {
+  Model<double> build(LoadReport* report) {
+    Diagnostics srdf_diagnostics(options_.srdf, options_);
+    if (!options_.srdf.empty()) readSrdf(srdf_diagnostics);
+    std::optional<Model<double>> model;
     try {
-      return buildChecked();
+      model.emplace(buildChecked());
     } catch (const std::invalid_argument& error) {
-      throw Error(at(source_) + error.what());
+      throw Error(diagnostics_.source(), error.what());
     }
+    LoadReport out;
+    out.warnings = diagnostics_.warnings();
+    for (const Diagnostic& warning : srdf_diagnostics.warnings()) out.warnings.push_back(warning);
+    for (int i = 1; i <= model->dof(); ++i) {
+      const auto& dynamics = index_.joints.at(model->jointName(i)).dynamics;
+      if (dynamics) out.dynamics.push_back(*dynamics);
+    }
+    out.group_states = group_states_;
+    if (report) {
+      *report = std::move(out);
+    } else {
+      for (const Diagnostic& warning : out.warnings) std::cerr << warning.text() << " [warning]\n";
+    }
+    return std::move(*model);
   }
 
  private:
   Model<double> buildChecked() const {
     ModelBuilder<double> builder(model_->getRoot()->name);
+    builder.acceptUnrealisableInertias();  // checkDocument warned about them, or refused them (strict)
     for (int i = 1; i <= static_cast<int>(moving_.size()); ++i) {
       const MovingJoint& moving = moving_[i - 1];
       const ::urdf::Joint& joint = *moving.joint;
@@ -178,8 +189,32 @@ class Loader {
       }
     }
     for (const auto& [name, place] : merged_links_) builder.addFrame(name, place.link, place.placement);
-    readTransmissions(builder);
+    for (const auto& [joint, spec] : rotors_) builder.setRotor(moving_index_.at(joint) + 1, rotor(joint, spec));
     return builder.build();
+  }
+
+  // The Rotor of `spec` with its mount placed: centre and axis from the mount's URDF
+  // frame into its geardyn link's frame.
+  Rotor<double> rotor(const std::string& joint, const detail::RotorSpec& spec) const {
+    Rotor<double> rotor;
+    rotor.gear_ratio = spec.gear_ratio.value_or(1.0);
+    rotor.axial_inertia = spec.axial_inertia.value_or(0.0);
+    rotor.rigid_body_in_mount_inertial = !spec.mass;
+    rotor.mass = spec.mass.value_or(0.0);
+    rotor.transverse_inertia = spec.transverse_inertia.value_or(0.0);
+    if (!spec.rotor_element) return rotor;
+    const MovingJoint& moving = moving_[moving_index_.at(joint)];
+    const std::string mount_link = spec.mount_link.empty() ? moving.joint->parent_link_name : spec.mount_link;
+    const LinkPlace& mount = places_.at(mount_link);
+    rotor.mount = mount.link;
+    if (spec.center) rotor.center = Vector3(mount.placement.rotation * *spec.center + mount.placement.translation);
+    if (spec.axis) rotor.axis = Vector3(mount.placement.rotation * *spec.axis);
+    if (mount.link != moving.parent && (!spec.center || !spec.axis)) {
+      throw Error({{diagnostics_.source(), spec.rotor_element->GetLineNum(),
+                    spec.source + ": <geardyn:rotor> is mounted on link '" + mount_link +
+                        "', not on the joint's parent link, so it needs xyz and axis"}});
+    }
+    return rotor;
   }
 
   void parseXml(const std::string& xml) {
@@ -187,13 +222,17 @@ class Loader {
       // ErrorStr() reads "Error=NAME ErrorID=.. (..) Line number=N: detail"; keep the detail.
       const std::string text = document_.ErrorStr();
       const auto detail = text.find(": ", text.find("Line number="));
-      throw Error(at(source_, document_.ErrorLineNum()) + "XML error " + document_.ErrorName() +
-                  (detail == std::string::npos ? "" : text.substr(detail)));
+      diagnostics_.error(document_.ErrorLineNum(), std::string("XML error ") + document_.ErrorName() +
+                                                       (detail == std::string::npos ? "" : text.substr(detail)));
+      diagnostics_.throwIfErrors();
     }
     robot_ = document_.RootElement();
-    if (!robot_ || std::string(robot_->Name()) != "robot") {
-      throw Error(at(source_, robot_ ? robot_->GetLineNum() : 0) + "the root element is not <robot>");
+    if (!robot_) {
+      diagnostics_.error(0, "the document is empty: no <robot> element");
+    } else if (std::string(robot_->Name()) != "robot") {
+      diagnostics_.error(*robot_, notUrdf(robot_->Name()));
     }
+    diagnostics_.throwIfErrors();
     int order = 0;
     for (const auto* joint = robot_->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
       if (const char* name = joint->Attribute("name")) document_order_.emplace(name, order++);
@@ -211,80 +250,51 @@ class Loader {
     return printer.CStr();
   }
 
-  // Joints and structures geardyn cannot model are refused by name and line, before
-  // urdfdom (which accepts a link with two parents and then loops).
-  void rejectUnsupportedJoints() const {
-    std::map<std::string, std::string> parent_joint_of;  // child link -> joint
-    std::map<std::string, const tinyxml2::XMLElement*> joint_of;  // child link -> its <joint>
-    for (const auto* joint = robot_->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
-      const std::string name = joint->Attribute("name") ? joint->Attribute("name") : "";
-      const auto* child = joint->FirstChildElement("child");
-      if (child && child->Attribute("link")) {
-        const auto [previous, inserted] = parent_joint_of.emplace(child->Attribute("link"), name);
-        if (!inserted) {
-          throw Error(at(source_, joint->GetLineNum()) + "link '" + previous->first + "' is the child of joints '" +
-                      previous->second + "' and '" + name + "': closed loops are not supported");
+  // <rotor_params> (Pinocchio's loadRotorParameters: `mass` is I_m) replace the rotor
+  // inertia and gear ratio of the URDF's transmissions; <group_state>s are kept.
+  void readSrdf(Diagnostics& diagnostics) {
+    const detail::Srdf srdf = detail::readSrdf(readFile(options_.srdf, "an SRDF file"), diagnostics);
+    diagnostics.throwIfErrors();
+    for (const detail::SrdfRotor& row : srdf.rotors) {
+      const std::string owner = "<rotor_params> joint '" + row.joint + "'";
+      if (!moving_index_.count(row.joint)) {
+        diagnostics.warning(row.line, owner + (index_.joints.count(row.joint) ? " is fixed" : " is not a joint of " +
+                                                                                                 diagnostics_.source()) +
+                                          ": ignored");
+        continue;
+      }
+      if (row.gear_ratio == 0) {
+        if (row.inertia != 0) {
+          diagnostics.warning(row.line, owner + ": gear_ratio is 0, so the rotor does not turn with the joint and " +
+                                            "reflects no inertia: ignored");
         }
-        joint_of.emplace(child->Attribute("link"), joint);
+        continue;
       }
-      const std::string type = joint->Attribute("type") ? joint->Attribute("type") : "";
-      const std::string where = at(source_, joint->GetLineNum()) + "joint '" + name + "'";
-      if (type == "floating" || type == "planar") {
-        throw Error(where + " is " + type + ": only revolute, continuous, prismatic and fixed joints are supported");
+      detail::RotorSpec& spec = rotors_[row.joint];
+      if ((spec.axial_inertia && *spec.axial_inertia != row.inertia) ||
+          (spec.gear_ratio && *spec.gear_ratio != row.gear_ratio)) {
+        diagnostics.warning(row.line, owner + " replaces the rotor inertia and gear ratio of " + spec.source);
       }
-      if (joint->FirstChildElement("mimic")) {
-        throw Error(where + " mimics another joint: mimic joints are not supported");
-      }
+      spec.source = owner;
+      spec.axial_inertia = row.inertia;
+      spec.gear_ratio = row.gear_ratio;
     }
-    rejectLoopsOfLinks(joint_of);
-  }
-
-  // Links that lead back to themselves through their parent joints (p the parent of r and
-  // r of p, or a joint whose parent is its child) are refused before urdfdom: urdfdom
-  // links own their children, so such a loop is never freed (a leak), and with no or two
-  // root links parseURDF fails and leaks it itself.
-  void rejectLoopsOfLinks(const std::map<std::string, const tinyxml2::XMLElement*>& joint_of) const {
-    auto parentOf = [&](const std::string& link) -> const char* {
-      const auto joint = joint_of.find(link);
-      if (joint == joint_of.end()) return nullptr;
-      const auto* parent = joint->second->FirstChildElement("parent");
-      return parent ? parent->Attribute("link") : nullptr;
-    };
-    std::set<std::string> reach_a_root;
-    for (const auto& start : joint_of) {
-      std::vector<std::string> path;  // from start towards the root
-      std::set<std::string> on_path;
-      const char* link = start.first.c_str();
-      while (link && !reach_a_root.count(link) && on_path.insert(link).second) {
-        path.emplace_back(link);
-        link = parentOf(link);
-      }
-      if (link && on_path.count(link)) {
-        // The loop is the part of the path from `link` on, each link the child of the next.
-        const auto first = std::find(path.begin(), path.end(), std::string(link));
-        std::string joints, links;
-        for (auto it = first; it != path.end(); ++it) {
-          const char* joint = joint_of.at(*it)->Attribute("name");
-          joints += (it == first ? "'" : ", '") + std::string(joint ? joint : "") + "'";
-          links += (it == first ? "link '" + *it + "' is the child of '" : ", '" + *it + "' of '") +
-                   (it + 1 == path.end() ? *first : *(it + 1)) + "'";
+    for (const detail::SrdfGroupState& state : srdf.group_states) {
+      GroupState out{state.name, state.group, {}, {}};
+      for (const detail::SrdfJointValue& value : state.joints) {
+        if (!moving_index_.count(value.joint)) {
+          out.ignored.push_back(value.joint);
+        } else if (value.values.size() != 1) {
+          diagnostics.error(value.line, "<group_state name='" + state.name + "'> joint '" + value.joint +
+                                            "' has " + std::to_string(value.values.size()) +
+                                            " values: it moves along one coordinate");
+        } else {
+          out.values.emplace_back(value.joint, value.values.front());
         }
-        std::vector<std::string> roots;  // links that are no joint's child
-        for (const auto* element = robot_->FirstChildElement("link"); element;
-             element = element->NextSiblingElement("link")) {
-          const char* name = element->Attribute("name");
-          if (name && !joint_of.count(name)) roots.emplace_back(name);
-        }
-        const std::string loop = (first + 1 == path.end() ? "joint " : "joints ") + joints +
-                                 (first + 1 == path.end() ? " makes" : " make") + " a closed loop (" + links +
-                                 "): closed loops are not supported";
-        throw Error(at(source_, joint_of.at(*first)->GetLineNum()) +
-                    (roots.size() == 1 ? "link '" + *first + "' is not connected to the root link '" + roots.front() +
-                                             "' (a closed loop?): " + loop
-                                       : loop));
       }
-      reach_a_root.insert(path.begin(), path.end());
+      group_states_.push_back(out);
     }
+    diagnostics.throwIfErrors();
   }
 
   // Depth first from the root, the children of a link in document order: each moving
@@ -295,14 +305,6 @@ class Loader {
     places_[root->name] = LinkPlace();
     masses_.assign(1, MassAccumulator());
     visit(*root);
-    std::vector<::urdf::LinkSharedPtr> links;
-    model_->getLinks(links);
-    for (const auto& link : links) {
-      if (!places_.count(link->name)) {
-        throw Error(at(source_) + "link '" + link->name + "' is not connected to the root link '" + root->name +
-                    "' (a closed loop?)");
-      }
-    }
   }
 
   void visit(const ::urdf::Link& link) {
@@ -332,25 +334,21 @@ class Loader {
       const auto child = model_->getLink(joint->child_link_name);
       if (child->inertial && child_place.link != 0) {
         const ::urdf::Inertial& in = *child->inertial;
-        Inertial<double> body;
-        body.mass = in.mass;
-        body.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-        try {
-          ModelBuilder<double>::checkInertial(body, "link '" + child->name + "': <inertial>");
-        } catch (const std::invalid_argument& error) {
-          throw Error(at(source_) + error.what());
-        }
-        masses_[child_place.link].add(in.mass, child_place.placement * toPlacement(in.origin), body.inertia);
+        Matrix3 inertia;
+        inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+        masses_[child_place.link].add(in.mass, child_place.placement * toPlacement(in.origin), inertia);
       }
       visit(*child);
     }
   }
 
-  void readTransmissions(ModelBuilder<double>& builder) const;
-
-  std::string source_;
+  Diagnostics diagnostics_;
+  LoadOptions options_;
   tinyxml2::XMLDocument document_;
   const tinyxml2::XMLElement* robot_ = nullptr;
+  detail::DocumentIndex index_;
+  std::map<std::string, detail::RotorSpec> rotors_;  // by joint name
+  std::vector<GroupState> group_states_;
   std::map<std::string, int> document_order_;
   ::urdf::ModelInterfaceSharedPtr model_;
   std::map<std::string, LinkPlace> places_;
@@ -360,216 +358,15 @@ class Loader {
   std::vector<MassAccumulator> masses_;  // per geardyn link 0..n
 };
 
-// One <transmission>: its gear ratio and rotor, each value checked where it is written,
-// so that errors name the transmission, the element or attribute and the value.
-class TransmissionReader {
- public:
-  TransmissionReader(const std::string& source, const tinyxml2::XMLElement& element)
-      : source_(source), element_(element), name_(element.Attribute("name") ? element.Attribute("name") : "") {}
-
-  std::string error(const tinyxml2::XMLElement& where, const std::string& what) const {
-    return at(source_, where.GetLineNum()) + "transmission '" + name_ + "': " + what;
-  }
-
-  // The one driven joint's name.
-  std::string jointName() const {
-    std::vector<const tinyxml2::XMLElement*> joints;
-    for (const auto* joint = element_.FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
-      joints.push_back(joint);
-    }
-    if (joints.size() != 1) {
-      throw Error(error(element_, "drives " + std::to_string(joints.size()) +
-                                      " joints: only simple transmissions (one joint, one actuator) are supported"));
-    }
-    const char* name = joints.front()->Attribute("name");
-    if (!name) throw Error(error(*joints.front(), "<joint> has no name attribute"));
-    return name;
-  }
-
-  const tinyxml2::XMLElement* actuator() const {
-    const auto* actuator = element_.FirstChildElement("actuator");
-    if (actuator && actuator->NextSiblingElement("actuator")) {
-      throw Error(error(*actuator->NextSiblingElement("actuator"),
-                        "has several actuators: only simple transmissions (one joint, one actuator) are supported"));
-    }
-    return actuator;
-  }
-
-  // A number in an element's text (<mechanicalReduction>) or in an attribute.
-  double text(const tinyxml2::XMLElement& element) const {
-    const std::string value = element.GetText() ? element.GetText() : "";
-    const auto number = parseNumber(value);
-    if (!number) throw Error(error(element, "<" + std::string(element.Name()) + "> '" + value + "' is not a number"));
-    return *number;
-  }
-  double attribute(const tinyxml2::XMLElement& element, const char* attribute) const {
-    const char* value = element.Attribute(attribute);
-    if (!value) throw Error(error(element, "<" + std::string(element.Name()) + "> has no " + attribute + " attribute"));
-    const auto number = parseNumber(value);
-    if (!number) throw Error(error(element, describe(element, attribute, value) + " is not a number"));
-    return *number;
-  }
-  double nonNegativeAttribute(const tinyxml2::XMLElement& element, const char* attribute) const {
-    const double value = this->attribute(element, attribute);
-    if (value < 0) throw Error(error(element, describe(element, attribute, element.Attribute(attribute)) + " is negative"));
-    return value;
-  }
-  Vector3 vectorAttribute(const tinyxml2::XMLElement& element, const char* attribute) const {
-    const char* value = element.Attribute(attribute);
-    const auto vector = parseVector(value);
-    if (!vector) throw Error(error(element, describe(element, attribute, value) + " is not three numbers"));
-    return *vector;
-  }
-
-  static std::string describe(const tinyxml2::XMLElement& element, const char* attribute, const char* value) {
-    return "<" + std::string(element.Name()) + "> attribute " + attribute + "='" + value + "'";
-  }
-
- private:
-  const std::string& source_;
-  const tinyxml2::XMLElement& element_;
-  std::string name_;
-};
-
-// A value that may be written in several places, which must then agree.
-struct Agreed {
-  std::optional<double> value;
-  std::string where;
-
-  void set(double candidate, const std::string& written, const TransmissionReader& reader,
-           const tinyxml2::XMLElement& element, const char* what) {
-    if (value && *value != candidate) {
-      std::ostringstream message;
-      message.precision(17);
-      message << what << " given twice with different values: " << where << " " << *value << " and " << written
-              << " " << candidate;
-      throw Error(reader.error(element, message.str()));
-    }
-    value = candidate;
-    where = written;
-  }
-};
-
-void Loader::readTransmissions(ModelBuilder<double>& builder) const {
-  static const std::set<std::string> rotor_attributes = {"axial_inertia", "transverse_inertia", "mass",
-                                                         "link", "xyz", "axis"};
-  std::map<std::string, std::string> transmission_of;  // joint name -> transmission name
-  for (const auto* element = robot_->FirstChildElement("transmission"); element;
-       element = element->NextSiblingElement("transmission")) {
-    const TransmissionReader reader(source_, *element);
-    const std::string joint_name = reader.jointName();
-    const auto moving = moving_index_.find(joint_name);
-    if (moving == moving_index_.end()) {
-      throw Error(reader.error(*element, model_->getJoint(joint_name)
-                                             ? "joint '" + joint_name + "' is fixed: it has no motor"
-                                             : "names joint '" + joint_name + "', which does not exist"));
-    }
-    const std::string name = element->Attribute("name") ? element->Attribute("name") : "";
-    if (const auto [previous, inserted] = transmission_of.emplace(joint_name, name); !inserted) {
-      throw Error(reader.error(*element, "joint '" + joint_name + "' already has transmission '" + previous->second + "'"));
-    }
-    const int joint = moving->second + 1;
-    const ::urdf::Joint& urdf_joint = *moving_[moving->second].joint;
-
-    Agreed gear_ratio, axial_inertia;
-    const tinyxml2::XMLElement* rotor_element = nullptr;
-    std::vector<const tinyxml2::XMLElement*> holders = {element};
-    if (const auto* actuator = reader.actuator()) holders.push_back(actuator);
-    for (const auto* holder : holders) {
-      const bool in_actuator = holder != element;
-      for (const auto* child = holder->FirstChildElement(); child; child = child->NextSiblingElement()) {
-        const std::string tag = child->Name();
-        if (tag == "mechanicalReduction") {
-          gear_ratio.set(reader.text(*child), "<mechanicalReduction>", reader, *child, "gear ratio");
-          continue;
-        }
-        if (tag != "drake:gear_ratio" && tag != "drake:rotor_inertia" && tag != "geardyn:rotor") continue;
-        if (!in_actuator) throw Error(reader.error(*child, "<" + tag + "> belongs inside <actuator>"));
-        if (tag == "drake:gear_ratio") {
-          gear_ratio.set(reader.attribute(*child, "value"), "<drake:gear_ratio>", reader, *child, "gear ratio");
-        } else if (tag == "drake:rotor_inertia") {
-          axial_inertia.set(reader.nonNegativeAttribute(*child, "value"), "<drake:rotor_inertia>", reader, *child,
-                            "rotor inertia");
-        } else {
-          if (rotor_element) throw Error(reader.error(*child, "has two <geardyn:rotor> elements"));
-          rotor_element = child;
-        }
-      }
-    }
-
-    Rotor<double> rotor;
-    rotor.rigid_body_in_mount_inertial = true;
-    std::string mount_link = urdf_joint.parent_link_name;
-    if (rotor_element) {
-      for (const auto* attribute = rotor_element->FirstAttribute(); attribute; attribute = attribute->Next()) {
-        if (!rotor_attributes.count(attribute->Name())) {
-          throw Error(reader.error(*rotor_element, "<geardyn:rotor> has an unknown attribute " +
-                                                       std::string(attribute->Name()) + "='" + attribute->Value() + "'"));
-        }
-      }
-      if (rotor_element->Attribute("axial_inertia")) {
-        axial_inertia.set(reader.nonNegativeAttribute(*rotor_element, "axial_inertia"), "<geardyn:rotor axial_inertia>",
-                          reader, *rotor_element, "rotor inertia");
-      }
-      const bool has_mass = rotor_element->Attribute("mass") != nullptr;
-      const bool has_transverse = rotor_element->Attribute("transverse_inertia") != nullptr;
-      if (has_mass != has_transverse) {
-        throw Error(reader.error(*rotor_element, has_mass ? "<geardyn:rotor> has a mass but no transverse_inertia"
-                                                          : "<geardyn:rotor> has a transverse_inertia but no mass (without "
-                                                            "mass, the mount link's inertial is taken to contain the rotor)"));
-      }
-      if (has_mass) {
-        rotor.mass = reader.nonNegativeAttribute(*rotor_element, "mass");
-        rotor.transverse_inertia = reader.nonNegativeAttribute(*rotor_element, "transverse_inertia");
-        rotor.rigid_body_in_mount_inertial = false;
-      }
-      if (const char* link = rotor_element->Attribute("link")) {
-        if (!places_.count(link)) {
-          throw Error(reader.error(*rotor_element, TransmissionReader::describe(*rotor_element, "link", link) +
-                                                       " names a link that does not exist"));
-        }
-        mount_link = link;
-      }
-      const LinkPlace& mount = places_.at(mount_link);
-      rotor.mount = mount.link;
-      if (rotor_element->Attribute("xyz")) {
-        rotor.center = Vector3(mount.placement.rotation * reader.vectorAttribute(*rotor_element, "xyz") +
-                               mount.placement.translation);
-      }
-      if (rotor_element->Attribute("axis")) {
-        const Vector3 axis = reader.vectorAttribute(*rotor_element, "axis");
-        if (axis.norm() < 1e-12) {
-          throw Error(reader.error(*rotor_element,
-                                   TransmissionReader::describe(*rotor_element, "axis", rotor_element->Attribute("axis")) +
-                                       " is zero"));
-        }
-        rotor.axis = Vector3(mount.placement.rotation * axis);
-      }
-      if (mount.link != moving_[moving->second].parent && (!rotor.center || !rotor.axis)) {
-        throw Error(reader.error(*rotor_element, "<geardyn:rotor> is mounted on link '" + mount_link +
-                                                     "', not on the joint's parent link, so it needs xyz and axis"));
-      }
-    }
-    if (gear_ratio.value) {
-      if (*gear_ratio.value == 0) throw Error(reader.error(*element, gear_ratio.where + " is zero: a gear ratio must be non-zero"));
-      rotor.gear_ratio = *gear_ratio.value;
-    }
-    rotor.axial_inertia = axial_inertia.value.value_or(0.0);
-    builder.setRotor(joint, rotor);
-  }
-}
-
 }  // namespace
 
-Model<double> loadString(const std::string& xml, const std::string& source) { return Loader(xml, source).build(); }
+Model<double> loadString(const std::string& xml, const std::string& source, const LoadOptions& options,
+                         LoadReport* report) {
+  return Loader(xml, source, options).build(report);
+}
 
-Model<double> loadFile(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw Error(path + ": cannot open the file");
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  if (file.bad()) throw Error(path + ": cannot read the file");
-  return loadString(contents.str(), path);
+Model<double> loadFile(const std::string& path, const LoadOptions& options, LoadReport* report) {
+  return loadString(readFile(path, "a URDF file"), path, options, report);
 }
 
 }  // namespace geardyn::urdf

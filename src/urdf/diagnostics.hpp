@@ -1,0 +1,93 @@
+// What the parts of the URDF loader share: the collector of errors and warnings, strict
+// number parsing, the names of elements, and "did you mean".
+#pragma once
+
+#include "geardyn/urdf.hpp"
+
+#include <tinyxml2.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace geardyn::urdf::detail {
+
+/// Errors and warnings of one document, in the order found. Strict: warnings are errors.
+/// After max_errors errors, further ones are only counted.
+class Diagnostics {
+ public:
+  Diagnostics(std::string source, const LoadOptions& options)
+      : source_(std::move(source)), strict_(options.strict), max_errors_(std::max(1, options.max_errors)) {}
+
+  const std::string& source() const { return source_; }
+
+  void error(int line, const std::string& message) {
+    if (static_cast<int>(errors_.size()) < max_errors_) {
+      errors_.push_back({source_, line, message});
+    } else {
+      ++unreported_;
+    }
+  }
+  void error(const tinyxml2::XMLElement& where, const std::string& message) { error(where.GetLineNum(), message); }
+
+  void warning(int line, const std::string& message) {
+    if (strict_) {
+      error(line, message + " (an error with strict loading)");
+    } else {
+      warnings_.push_back({source_, line, message});
+    }
+  }
+  void warning(const tinyxml2::XMLElement& where, const std::string& message) { warning(where.GetLineNum(), message); }
+
+  bool hasErrors() const { return !errors_.empty(); }
+
+  /// Throws Error with every error so far, if there is one.
+  void throwIfErrors() const {
+    if (errors_.empty()) return;
+    std::vector<Diagnostic> errors = errors_;
+    if (unreported_ > 0) {
+      errors.push_back({source_, 0, "... and " + std::to_string(unreported_) + " more error" +
+                                        (unreported_ == 1 ? "" : "s") + " (LoadOptions::max_errors)"});
+    }
+    throw Error(std::move(errors));
+  }
+
+  std::vector<Diagnostic>& warnings() { return warnings_; }
+
+ private:
+  std::string source_;
+  bool strict_;
+  int max_errors_;
+  int unreported_ = 0;
+  std::vector<Diagnostic> errors_;
+  std::vector<Diagnostic> warnings_;
+};
+
+/// A number written in an attribute or element text, parsed strictly: the whole text (but
+/// surrounding white space) is one finite decimal number.
+std::optional<double> parseNumber(const char* text);
+
+/// `count` numbers separated by white space ("x y z" for count 3).
+std::optional<Eigen::VectorXd> parseNumbers(const char* text, int count);
+
+/// The attribute's value, or "" when it is absent.
+inline std::string attribute(const tinyxml2::XMLElement& element, const char* name) {
+  const char* value = element.Attribute(name);
+  return value ? value : "";
+}
+
+/// `<name>` of an element, for messages.
+inline std::string tag(const tinyxml2::XMLElement& element) { return "<" + std::string(element.Name()) + ">"; }
+
+/// The known name closest to `name` (at most two edits away, a transposition being one
+/// edit), or "" when none is that close.
+std::string closestName(const std::string& name, const std::vector<std::string>& known);
+
+/// " (did you mean 'x'?)" for the known name closest to `name`, or "".
+std::string didYouMean(const std::string& name, const std::vector<std::string>& known);
+
+}  // namespace geardyn::urdf::detail
