@@ -1,6 +1,7 @@
 /// @file
-/// The CSV dialect of the `geardyn` tool (docs/cli.md): reading a table with a header row,
-/// strict number parsing, and quoting a field for output. Kept apart from the commands so
+/// The CSV dialect of the `geardyn` tool (docs/cli.md): reading a document with a header
+/// row, row by row (Reader) or whole (read), strict number parsing, and quoting a field for
+/// output. Kept apart from the commands so
 /// that it can be unit-tested and fuzzed on its own.
 ///
 /// The dialect: fields separated by commas, one record per line; LF or CRLF line endings,
@@ -33,12 +34,19 @@ struct Row {
   std::vector<std::string> fields;
 };
 
-/// A table read by read(): every row has header.size() fields.
-struct Table {
+/// Reads a document row by row, holding one line at a time: the memory it needs does not
+/// grow with the number of rows. The constructor reads the header.
+class Reader {
+ public:
+  /// Reads up to and including the header from `in`, which must outlive the reader.
+  /// `source` names the document in messages.
+  /// @throws Error for an empty document (no header), a duplicated column name, a bad
+  /// quoted field in the header; or if the stream fails.
+  Reader(std::istream& in, std::string source);
+
   /// The document's name, for messages.
-  std::string source;
-  std::vector<std::string> header;
-  std::vector<Row> rows;
+  const std::string& source() const { return source_; }
+  const std::vector<std::string>& header() const { return header_; }
 
   /// Index of the column with this name, if there is one.
   std::optional<std::size_t> find(const std::string& name) const;
@@ -47,11 +55,42 @@ struct Table {
   /// The cell of `row` in `column` as a number (parseNumber); throws Error
   /// "<source>:<line>: column '<name>' (<1-based index>): <reason>".
   double number(const Row& row, std::size_t column) const;
+
+  /// Reads the next data row into `row`, reusing its storage (a loop over one Row
+  /// allocates nothing once its strings are long enough); false at the end of the
+  /// document, `row` then unspecified.
+  /// @throws Error for a row with too few or too many fields, a bad quoted field; or if
+  /// the stream fails.
+  bool next(Row& row);
+
+ private:
+  /// The next non-blank line into line_ (without its line ending); false at the end.
+  bool nextLine();
+
+  std::istream& in_;
+  std::string source_;
+  std::vector<std::string> header_;
+  std::string line_;
+  int line_number_ = 0;
 };
 
-/// Reads a whole document. `source` names it in messages.
-/// @throws Error for an empty document (no header), a duplicated column name, a row with
-/// too few or too many fields, a bad quoted field; or if the stream fails.
+/// A whole document read by read(): every row has header.size() fields.
+struct Table {
+  /// The document's name, for messages.
+  std::string source;
+  std::vector<std::string> header;
+  std::vector<Row> rows;
+
+  /// As Reader::find.
+  std::optional<std::size_t> find(const std::string& name) const;
+  /// As Reader::column.
+  std::size_t column(const std::string& name) const;
+  /// As Reader::number.
+  double number(const Row& row, std::size_t column) const;
+};
+
+/// Reads a whole document with a Reader. `source` names it in messages.
+/// @throws Error as Reader and Reader::next.
 Table read(std::istream& in, const std::string& source);
 
 /// The whole of `text` read as one finite number in std::strtod's syntax (decimal or
@@ -66,5 +105,8 @@ double parseNumber(const std::string& text);
 /// its quotes doubled) as RFC 4180 says. read() gives it back, except a field with a line
 /// break: read() takes each line as one record.
 std::string quote(const std::string& field);
+
+/// Appends quote(field) to `line`, without a temporary string.
+void appendQuoted(std::string& line, const std::string& field);
 
 }  // namespace geardyn::cli::csv

@@ -1,5 +1,5 @@
-// The CSV dialect of the `geardyn` tool (src/cli/csv.hpp): reading, number parsing,
-// quoting, and every error message.
+// The CSV dialect of the `geardyn` tool (src/cli/csv.hpp): reading (whole, and row by
+// row with Reader), number parsing, quoting, and every error message.
 #include "csv.hpp"
 
 #include <gtest/gtest.h>
@@ -9,14 +9,18 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
 
+using geardyn::cli::csv::appendQuoted;
 using geardyn::cli::csv::Error;
 using geardyn::cli::csv::parseNumber;
 using geardyn::cli::csv::quote;
 using geardyn::cli::csv::read;
+using geardyn::cli::csv::Reader;
+using geardyn::cli::csv::Row;
 using geardyn::cli::csv::Table;
 using Strings = std::vector<std::string>;
 
@@ -137,6 +141,86 @@ TEST(CsvRead, StreamErrorIsReported) {
   }
 }
 
+TEST(CsvReader, RowByRowAsReadGivesThem) {
+  const std::string text = "\xEF\xBB\xBF\n t , \"q:a\"\r\n0,1.5\n\n0.1,-2\n \n0.2,\" 3 \"";
+  const Table table = readText(text);
+  std::istringstream in(text);
+  Reader reader(in, "states.csv");
+  EXPECT_EQ(reader.source(), "states.csv");
+  EXPECT_EQ(reader.header(), table.header);
+  Row row;
+  for (const Row& expected : table.rows) {
+    ASSERT_TRUE(reader.next(row));
+    EXPECT_EQ(row.line, expected.line);
+    EXPECT_EQ(row.fields, expected.fields);
+  }
+  EXPECT_FALSE(reader.next(row));
+  EXPECT_FALSE(reader.next(row)) << "the end stays the end";
+}
+
+TEST(CsvReader, HeaderErrorsComeFromTheConstructor) {
+  for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+           {" \n", "states.csv: empty file, expected a header row"},
+           {"a,a\n1,2\n", "states.csv:1: column 'a' appears twice (columns 1 and 2)"},
+           {"a,\"b\n1,2\n", "states.csv:1: field 2: the quote is not closed on this line"}}) {
+    std::istringstream in(text);
+    try {
+      Reader reader(in, "states.csv");
+      ADD_FAILURE() << "no error: " << text;
+    } catch (const Error& error) {
+      EXPECT_EQ(error.what(), message);
+    }
+  }
+}
+
+TEST(CsvReader, AnErrorInARowComesAfterTheRowsBeforeIt) {
+  std::istringstream in("a,b\n1,2\n3,4\n5\n7,8\n");
+  Reader reader(in, "states.csv");
+  Row row;
+  ASSERT_TRUE(reader.next(row));
+  EXPECT_EQ(row.fields, (Strings{"1", "2"}));
+  ASSERT_TRUE(reader.next(row));
+  EXPECT_EQ(row.fields, (Strings{"3", "4"}));
+  try {
+    reader.next(row);
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_STREQ(error.what(), "states.csv:4: too few fields (1, the header has 2)");
+  }
+}
+
+TEST(CsvReader, FindColumnAndNumber) {
+  std::istringstream in("t,q:elbow\n\n0,1.25\n0.1,abc\n");
+  Reader reader(in, "states.csv");
+  EXPECT_EQ(reader.find("q:elbow"), 1u);
+  EXPECT_EQ(reader.find("q:b"), std::nullopt);
+  EXPECT_EQ(reader.column("t"), 0u);
+  EXPECT_THROW(reader.column("dq:elbow"), Error);
+  Row row;
+  ASSERT_TRUE(reader.next(row));
+  EXPECT_EQ(reader.number(row, 1), 1.25);
+  ASSERT_TRUE(reader.next(row));
+  try {
+    reader.number(row, 1);
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_STREQ(error.what(), "states.csv:4: column 'q:elbow' (2): 'abc' is not a number");
+  }
+}
+
+TEST(CsvReader, StreamErrorIsReported) {
+  std::istringstream in("a\n1\n");
+  Reader reader(in, "states.csv");
+  in.setstate(std::ios::badbit);
+  Row row;
+  try {
+    reader.next(row);
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_STREQ(error.what(), "states.csv: read error");
+  }
+}
+
 TEST(CsvTable, FindAndColumn) {
   const Table table = readText("t,q:a\n");
   EXPECT_EQ(table.find("q:a"), 1u);
@@ -209,6 +293,14 @@ TEST(CsvQuote, QuotesOnlyWhenNeeded) {
   EXPECT_EQ(quote(" a"), "\" a\"");
   EXPECT_EQ(quote("a\t"), "\"a\t\"");
   EXPECT_EQ(quote("a\rb"), "\"a\rb\"");
+}
+
+TEST(CsvQuote, AppendQuotedAppendsWhatQuoteGives) {
+  std::string line = "x,";
+  appendQuoted(line, "a,b");
+  line += ',';
+  appendQuoted(line, "plain");
+  EXPECT_EQ(line, "x,\"a,b\",plain");
 }
 
 TEST(CsvQuote, ReadGivesQuotedFieldsBack) {
