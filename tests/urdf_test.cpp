@@ -4,8 +4,11 @@
 #include <geardyn/urdf.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
+#include <sstream>
 #include <random>
 #include <regex>
 #include <string>
@@ -359,19 +362,27 @@ TEST(Urdf, FileAndStringAgree) {
 
 // ---- Errors -------------------------------------------------------------------
 
-void expectError(const std::string& xml, const std::string& expected) {
+using geardyn::urdf::LoadOptions;
+using geardyn::urdf::LoadReport;
+
+geardyn::urdf::Error loadError(const std::string& xml, const LoadOptions& options = {}) {
   try {
-    geardyn::urdf::loadString(xml, "robot.urdf");
-    ADD_FAILURE() << "no error; expected one mentioning: " << expected;
+    LoadReport report;
+    geardyn::urdf::loadString(xml, "robot.urdf", options, &report);
   } catch (const geardyn::urdf::Error& error) {
-    EXPECT_NE(std::string(error.what()).find(expected), std::string::npos)
-        << "message: " << error.what() << "\nexpected to contain: " << expected;
+    return error;
   }
+  ADD_FAILURE() << "no error";
+  return geardyn::urdf::Error("robot.urdf", "(none)");
+}
+
+void expectError(const std::string& xml, const std::string& expected, const LoadOptions& options = {}) {
+  const std::string message = loadError(xml, options).what();
+  EXPECT_NE(message.find(expected), std::string::npos) << "message: " << message << "\nexpected to contain: " << expected;
 }
 
 // kTree with the first occurrence of `from` replaced by `to` (which must exist).
-std::string edited(const std::string& from, const std::string& to) {
-  std::string xml = kTree;
+std::string edited(const std::string& from, const std::string& to, std::string xml = kTree) {
   const auto at = xml.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return xml.replace(at, from.size(), to);
@@ -379,52 +390,98 @@ std::string edited(const std::string& from, const std::string& to) {
 
 std::string withTransmission(const std::string& transmission) { return edited("</robot>", transmission + "</robot>"); }
 
+// The line of the first occurrence of `text` in `xml`.
+int lineOf(const std::string& xml, const std::string& text) {
+  const auto at = xml.find(text);
+  EXPECT_NE(at, std::string::npos) << text;
+  return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
 TEST(UrdfErrors, FileAndXml) {
-  try {
-    geardyn::urdf::loadFile("/no/such/robot.urdf");
-    ADD_FAILURE();
-  } catch (const geardyn::urdf::Error& error) {
-    EXPECT_STREQ(error.what(), "/no/such/robot.urdf: cannot open the file");
+  const std::pair<std::string, std::string> files[] = {{"/no/such/robot.urdf", ": cannot open the file"},
+                                                       {testing::TempDir(), ": is a directory, not a URDF file"}};
+  for (const auto& [path, problem] : files) {
+    try {
+      geardyn::urdf::loadFile(path);
+      ADD_FAILURE() << path;
+    } catch (const geardyn::urdf::Error& error) {
+      EXPECT_EQ(error.what(), path + problem);
+    }
   }
   expectError("<robot name=\"r\">\n<link name=\"a\">\n</robot>", "robot.urdf:2: XML error XML_ERROR_MISMATCHED_ELEMENT: XMLElement name=link");
-  expectError("<model/>", "robot.urdf:1: the root element is not <robot>");
+  expectError("<model/>", "robot.urdf:1: the root element is <model>, not <robot>: this is not a URDF document");
+  expectError("<?xml version=\"1.0\"?>\n<sdf version=\"1.7\"><model name=\"m\"/></sdf>",
+              "robot.urdf:2: the root element is <sdf>: this is an SDFormat file, not URDF");
+  expectError("<mujoco model=\"m\"/>", "robot.urdf:1: the root element is <mujoco>: this is an MJCF file, not URDF");
   expectError("", "robot.urdf");
+  expectError("<robot><link name=\"a\"/></robot>", "robot.urdf:1: the <robot> has no name attribute");
 }
 
 TEST(UrdfErrors, UnsupportedStructures) {
   expectError(edited("name=\"slide\" type=\"prismatic\"", "name=\"slide\" type=\"floating\""),
               "joint 'slide' is floating: only revolute, continuous, prismatic and fixed joints are supported");
   expectError(edited("name=\"slide\" type=\"prismatic\"", "name=\"slide\" type=\"planar\""), "joint 'slide' is planar");
-  expectError(edited("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/><mimic joint=\"shoulder\"/>"),
-              "joint 'wrist' mimics another joint: mimic joints are not supported");
+  expectError(edited("name=\"slide\" type=\"prismatic\"", "name=\"slide\" type=\"hinge\""),
+              "joint 'slide' has an unknown type 'hinge' (revolute, continuous, prismatic or fixed)");
+  expectError(withTransmission("<drake:joint name=\"ball\" type=\"ball\"/>"),
+              "<drake:joint name='ball' type='ball'>: Drake's custom joints are not supported");
   expectError(edited("<link name=\"world\"/>", "<link name=\"world\"/><link name=\"island\"/>"),
-              "robot.urdf: Failed to find root link: Two root links found: [island] and [world]");
+              "robot.urdf: several links are no joint's child: 'island', 'world' (a URDF tree has one root link)");
   expectError(withTransmission("<joint name=\"loop\" type=\"continuous\"><parent link=\"l4\"/><child link=\"l1\"/></joint>"),
               "link 'l1' is the child of joints 'shoulder' and 'loop': closed loops are not supported");
   expectError(withTransmission("<link name=\"p\"/><link name=\"r\"/>"
                                "<joint name=\"pr\" type=\"continuous\"><parent link=\"p\"/><child link=\"r\"/></joint>"
                                "<joint name=\"rp\" type=\"continuous\"><parent link=\"r\"/><child link=\"p\"/></joint>"),
-              "is not connected to the root link 'world' (a closed loop?)");
+              "joints 'rp', 'pr' make a closed loop through link 'p': closed loops are not supported");
+  expectError(edited("<link name=\"l3\">", "<link name=\"l1\"/><link name=\"l3\">"),
+              "link 'l1' is defined twice (first at line");
+  expectError(edited("<parent link=\"l2b\"/>", "<parent link=\"l2c\"/>"), "joint 'wrist': parent link 'l2c' does not exist");
+}
+
+// Every problem of the document in one run, each with its line.
+TEST(UrdfErrors, AllAtOnceWithTheirLines) {
+  std::string xml = edited("<mass value=\"2.5\"/>", "<mass value=\"2.5kg\"/>");
+  xml = edited("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 0 0\"/>", xml);
+  xml = edited("<limit lower=\"-1\" upper=\"1\" velocity=\"2\" effort=\"50\"/>", "<limit lower=\"-1\" upper=\"1\"/>", xml);
+  xml = edited("<mechanicalReduction>120</mechanicalReduction>", "<mechanicalReduction>12O</mechanicalReduction>", xml);
+  const geardyn::urdf::Error error = loadError(xml);
+  const auto& found = error.diagnostics();
+  ASSERT_EQ(found.size(), 5u) << error.what();
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"<mass value=\"2.5kg\"/>", "link 'l2': <mass> attribute value='2.5kg' is not a number"},
+      {"<axis xyz=\"0 0 0\"/>", "joint 'wrist': <axis> xyz='0 0 0' is zero"},
+      {"<limit lower=\"-1\" upper=\"1\"/>", "joint 'elbow_b': <limit> has no effort attribute"},
+      {"<limit lower=\"-1\" upper=\"1\"/>", "joint 'elbow_b': <limit> has no velocity attribute"},
+      {"<mechanicalReduction>12O", "transmission 'elbow_b_transmission': <mechanicalReduction> '12O' is not a number"}};
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_EQ(found[k].source, "robot.urdf");
+    EXPECT_EQ(found[k].line, lineOf(xml, expected[k].first)) << found[k].text();
+    EXPECT_EQ(found[k].message, expected[k].second);
+  }
+  LoadOptions two;
+  two.max_errors = 2;
+  const auto capped = loadError(xml, two).diagnostics();
+  ASSERT_EQ(capped.size(), 3u);
+  EXPECT_EQ(capped.back().text(), "robot.urdf: ... and 3 more errors (LoadOptions::max_errors)");
 }
 
 TEST(UrdfErrors, Transmissions) {
-  expectError(edited("<mechanicalReduction>120</mechanicalReduction>", "<mechanicalReduction>12O</mechanicalReduction>"),
-              "transmission 'elbow_b_transmission': <mechanicalReduction> '12O' is not a number");
   expectError(edited("<mechanicalReduction>120</mechanicalReduction>",
-                     "<mechanicalReduction>120</mechanicalReduction><drake:gear_ratio value=\"100\"/>"),
-              "transmission 'elbow_b_transmission': gear ratio given twice with different values: "
-              "<mechanicalReduction> 120 and <drake:gear_ratio> 100");
+                     "<mechanicalReduction>120</mechanicalReduction><mechanicalReduction>100</mechanicalReduction>"),
+              "transmission 'elbow_b_transmission': <mechanicalReduction> given twice with different values, 120 and 100");
   expectError(edited("<drake:rotor_inertia value=\"3e-4\"/>",
                      "<drake:rotor_inertia value=\"3e-4\"/><geardyn:rotor axial_inertia=\"2e-4\"/>"),
-              "transmission 'shoulder_transmission': rotor inertia given twice with different values");
-  expectError(withTransmission("<transmission name=\"again\"><joint name=\"wrist\"/></transmission>"),
+              "transmission 'shoulder_transmission': rotor inertia given twice with different values: "
+              "<drake:rotor_inertia> 0.00029999999999999997 and <geardyn:rotor axial_inertia> 0.00020000000000000001");
+  expectError(withTransmission("<transmission name=\"again\"><joint name=\"wrist\"/><actuator name=\"m\"/></transmission>"),
               "transmission 'again': joint 'wrist' already has transmission 'wrist_transmission'");
-  expectError(withTransmission("<transmission name=\"ghost\"><joint name=\"knee\"/></transmission>"),
-              "transmission 'ghost': names joint 'knee', which does not exist");
-  expectError(withTransmission("<transmission name=\"stuck\"><joint name=\"bracket\"/></transmission>"),
-              "transmission 'stuck': joint 'bracket' is fixed: it has no motor");
-  expectError(withTransmission("<transmission name=\"diff\"><joint name=\"knee\"/><joint name=\"wrist\"/></transmission>"),
-              "transmission 'diff': drives 2 joints: only simple transmissions");
+  expectError(withTransmission("<transmission name=\"diff\"><joint name=\"elbow_b\"/><joint name=\"wrist\"/>"
+                               "<actuator name=\"a\"><drake:rotor_inertia value=\"1e-4\"/></actuator></transmission>"),
+              "transmission 'diff' drives 2 joints with 1 actuator and carries rotor inertia: geardyn reads rotors of "
+              "simple transmissions (one joint, one actuator) only");
+  expectError(withTransmission("<transmission name=\"ghost\"><joint name=\"knee\"/>"
+                               "<actuator name=\"a\"><geardyn:rotor axial_inertia=\"1e-4\"/></actuator></transmission>"),
+              "transmission 'ghost' names joint 'knee', which does not exist and carries rotor inertia");
   expectError(edited("link=\"l2b\" xyz=\"0 0 0.05\"", "link=\"l9\" xyz=\"0 0 0.05\""),
               "transmission 'wrist_transmission': <geardyn:rotor> attribute link='l9' names a link that does not exist");
   expectError(edited("axis=\"0 0 1\"/>", "axis=\"0 0 0\"/>"),
@@ -438,7 +495,8 @@ TEST(UrdfErrors, Transmissions) {
   expectError(edited("mass=\"0.3\"", "mass=\"0.3kg\""),
               "transmission 'elbow_b_transmission': <geardyn:rotor> attribute mass='0.3kg' is not a number");
   expectError(edited("axial_inertia=\"5e-5\"", "axial_inertia=\"5e-5\" axial_intertia=\"1\""),
-              "transmission 'wrist_transmission': <geardyn:rotor> has an unknown attribute axial_intertia='1'");
+              "transmission 'wrist_transmission': <geardyn:rotor> has an unknown attribute axial_intertia='1' (did you "
+              "mean 'axial_inertia'?)");
   expectError(edited("transverse_inertia=\"2e-4\" mass=\"0.3\"", "mass=\"0.3\""),
               "transmission 'elbow_b_transmission': <geardyn:rotor> has a mass but no transverse_inertia");
   expectError(edited("axial_inertia=\"5e-5\"", "axial_inertia=\"5e-5\" transverse_inertia=\"5e-5\""),
@@ -446,29 +504,240 @@ TEST(UrdfErrors, Transmissions) {
   expectError(edited("xyz=\"0.01 0.02 0\" axis=\"0 1 1\"", ""),
               "<geardyn:rotor> is mounted on link 'l2b', not on the joint's parent link, so it needs xyz and axis");
   expectError(edited("<mechanicalReduction>-50</mechanicalReduction>", "<mechanicalReduction>0</mechanicalReduction>"),
-              "transmission 'shoulder_transmission': <mechanicalReduction> is zero: a gear ratio must be non-zero");
-  expectError(edited("<transmission name=\"slide_transmission\">",
-                     "<transmission name=\"slide_transmission\"><drake:gear_ratio value=\"3\"/>"),
-              "transmission 'slide_transmission': <drake:gear_ratio> belongs inside <actuator>");
+              "transmission 'shoulder_transmission': the gear ratio is zero: a gear ratio must be non-zero");
   expectError(edited("<drake:gear_ratio value=\"2000\"/>", "<drake:gear_ratio/>"),
               "transmission 'slide_transmission': <drake:gear_ratio> has no value attribute");
   expectError(edited("<actuator name=\"slide_motor\">", "<actuator name=\"a\"/><actuator name=\"slide_motor\">"),
-              "transmission 'slide_transmission': has several actuators");
+              "transmission 'slide_transmission' drives 1 joint with 2 actuators and carries rotor inertia");
 }
 
-TEST(UrdfErrors, TransmissionErrorsCarryTheLine) {
-  std::string xml = edited("mass=\"0.3\"", "mass=\"heavy\"");
-  const auto rotor_at = xml.find("mass=\"heavy\"");
-  const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + rotor_at, '\n'));
-  expectError(xml, "robot.urdf:" + std::to_string(line) + ": transmission 'elbow_b_transmission'");
+TEST(UrdfErrors, InertialsNameTheLinkAndLine) {
+  const std::string xml = edited("<mass value=\"2.5\"/>", "<mass value=\"-2.5\"/>");
+  expectError(xml, "robot.urdf:" + std::to_string(lineOf(xml, "-2.5")) + ": link 'l2': negative mass -2.5");
+  expectError(edited("izz=\"0.001\"", "izz=\"1e999\""), "link 'l3': <inertia> attribute izz='1e999' is not a number");
 }
 
-TEST(UrdfErrors, PhysicalErrorsNameTheLink) {
-  expectError(edited("<mass value=\"2.5\"/>", "<mass value=\"-2.5\"/>"), "robot.urdf: link 'l2': <inertial>: negative mass -2.5");
-  expectError(edited("ixx=\"0.002\" ixy=\"0\" ixz=\"0\" iyy=\"0.002\" iyz=\"0\" izz=\"0.001\"",
-                     "ixx=\"0.002\" ixy=\"0\" ixz=\"0\" iyy=\"0.002\" iyz=\"0\" izz=\"0.01\""),
-              "robot.urdf: link 'l3': <inertial>: inertia violates the triangle inequality");
-  expectError(edited("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 0 0\"/>"), "robot.urdf: joint 3 ('wrist'): axis is zero");
+// ---- Warnings -------------------------------------------------------------------
+
+// The warnings of loading `xml`; and, strict, the same texts as errors.
+std::vector<geardyn::urdf::Diagnostic> warningsOf(const std::string& xml) {
+  LoadReport report;
+  geardyn::urdf::loadString(xml, "robot.urdf", {}, &report);
+  return report.warnings;
+}
+
+// Loading `xml` gives exactly one warning, `expected`, at the line of `at`; strict
+// loading refuses it with the same message.
+void expectWarning(const std::string& xml, const std::string& at, const std::string& expected) {
+  const auto warnings = warningsOf(xml);
+  ASSERT_EQ(warnings.size(), 1u) << (warnings.empty() ? "no warning" : warnings[0].text() + " and more");
+  EXPECT_EQ(warnings[0].message, expected);
+  EXPECT_EQ(warnings[0].line, lineOf(xml, at));
+  LoadOptions strict;
+  strict.strict = true;
+  const auto errors = loadError(xml, strict).diagnostics();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message, expected + " (an error with strict loading)");
+}
+
+TEST(UrdfWarnings, TheFixtureHasNone) { EXPECT_TRUE(warningsOf(kTree).empty()); }
+
+TEST(UrdfWarnings, MimicJointsLoadAsIndependentJoints) {
+  const std::string xml = edited("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/><mimic joint=\"shoulder\" multiplier=\"2\"/>");
+  expectWarning(xml, "<mimic", "joint 'wrist' mimics joint 'shoulder': it is loaded as an independent joint (as "
+                               "Pinocchio does by default)");
+  EXPECT_EQ(geardyn::urdf::loadString(xml, "robot.urdf", {}, nullptr).dof(), 4);
+}
+
+TEST(UrdfWarnings, TransmissionsThatChangeNoTorqueAreIgnored) {
+  const std::string fixed = withTransmission("<transmission name=\"stuck\"><joint name=\"bracket\"/>"
+                                             "<actuator name=\"m\"><drake:rotor_inertia value=\"1e-4\"/></actuator></transmission>");
+  expectWarning(fixed, "<joint name=\"bracket\"/>", "transmission 'stuck': joint 'bracket' is fixed, so no motor turns it: ignored");
+  const std::string suffix = ": ignored (without rotor inertia a transmission changes no torque)";
+  expectWarning(withTransmission("<transmission name=\"ghost\"><joint name=\"knee\"/><actuator name=\"a\">"
+                                 "<mechanicalReduction>3</mechanicalReduction></actuator></transmission>"),
+                "<joint name=\"knee\"/>", "transmission 'ghost' names joint 'knee', which does not exist" + suffix);
+  expectWarning(withTransmission("<transmission name=\"wrist_diff\"><type>transmission_interface/DifferentialTransmission</type>"
+                                 "<joint name=\"elbow_b\"/><joint name=\"wrist\"/><actuator name=\"a\"/><actuator name=\"b\"/>"
+                                 "</transmission>"),
+                "<transmission name=\"wrist_diff\">", "transmission 'wrist_diff' drives 2 joints with 2 actuators" + suffix);
+  expectWarning(withTransmission("<transmission name=\"pr2\" type=\"WristTransmission\"><rightActuator name=\"r\"/>"
+                                 "<leftActuator name=\"l\"/><flexJoint name=\"elbow_b\"/><rollJoint name=\"wrist\"/>"
+                                 "</transmission>"),
+                "<transmission name=\"pr2\"", "transmission 'pr2' drives 2 joints with 2 actuators" + suffix);
+  std::string reducer = edited("<transmission name=\"shoulder_transmission\">\n    <type>transmission_interface/SimpleTransmission",
+                               "<transmission name=\"shoulder_transmission\">\n    <type>hey5_transmissions/Hey5Reducer");
+  reducer = edited("<drake:rotor_inertia value=\"3e-4\"/>", "", reducer);
+  expectWarning(reducer, "<transmission name=\"shoulder_transmission\">",
+                "transmission 'shoulder_transmission' is of type 'hey5_transmissions/Hey5Reducer', which geardyn does "
+                "not model (one joint, one actuator, one gear ratio is a SimpleTransmission)" + suffix);
+}
+
+// Drake's reading: <drake:gear_ratio> wins over <mechanicalReduction>, the placeholder 1
+// says nothing, another value a warning; a zero effort limit means no actuator.
+TEST(UrdfWarnings, DrakeTagsReadAsDrakeReadsThem) {
+  const std::string placeholder = edited("<drake:gear_ratio value=\"2000\"/>",
+                                         "<mechanicalReduction>1</mechanicalReduction><drake:gear_ratio value=\"2000\"/>");
+  EXPECT_TRUE(warningsOf(placeholder).empty());
+  EXPECT_EQ(geardyn::urdf::loadString(placeholder).rotor(2)->gear_ratio, 2000);
+  const std::string differing = edited("<drake:gear_ratio value=\"2000\"/>",
+                                       "<mechanicalReduction>50</mechanicalReduction><drake:gear_ratio value=\"2000\"/>");
+  expectWarning(differing, "<mechanicalReduction>50",
+                "transmission 'slide_transmission': <mechanicalReduction> 50 differs from <drake:gear_ratio> 2000: the "
+                "gear ratio is 2000 (Drake reads <drake:gear_ratio> only)");
+  EXPECT_EQ(geardyn::urdf::loadString(differing, "robot.urdf", {}, nullptr).rotor(2)->gear_ratio, 2000);
+  std::string no_effort = edited("velocity=\"3\" effort=\"100\"", "velocity=\"3\" effort=\"0\"");
+  expectWarning(no_effort, "<joint name=\"shoulder\"><hardware",
+                "transmission 'shoulder_transmission': joint 'shoulder' has a zero effort limit, so Drake gives it no "
+                "actuator and skips this transmission: ignored, as Drake does");
+  EXPECT_FALSE(geardyn::urdf::loadString(no_effort, "robot.urdf", {}, nullptr).rotor(1));
+}
+
+TEST(UrdfWarnings, Vocabulary) {
+  expectWarning(edited("<geardyn:rotor axial_inertia=\"5e-5\"", "<geardyn:rotr axial_inertia=\"5e-5\""), "<geardyn:rotr",
+                "unknown geardyn element 'geardyn:rotr' (did you mean 'geardyn:rotor'?): ignored");
+  const std::string raito = edited("<drake:gear_ratio value=\"2000\"/>", "<drake:gear_raito value=\"2000\"/>");
+  expectWarning(raito, "<drake:gear_raito", "unknown drake element 'drake:gear_raito' (did you mean 'drake:gear_ratio'?): ignored");
+  EXPECT_EQ(geardyn::urdf::loadString(raito, "robot.urdf", {}, nullptr).rotor(2)->gear_ratio, 1);
+  expectWarning(edited("<limit lower=\"-2\"", "<limit drake:acceleration=\"3\" drake:jerk=\"1\" lower=\"-2\""), "drake:jerk",
+                "unknown drake attribute 'drake:jerk': ignored");
+  expectWarning(edited("<mechanicalReduction>120</mechanicalReduction>", "<mechanicalreduction>120</mechanicalreduction>"),
+                "<mechanicalreduction>", "<mechanicalreduction> is not a URDF element (names are case-sensitive): did you "
+                                         "mean <mechanicalReduction>? It is ignored");
+  expectWarning(edited("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/><drake:gear_ratio value=\"160\"/>"),
+                "<drake:gear_ratio value=\"160\"/>",
+                "<drake:gear_ratio> in <joint name='wrist'> is not read: it is read only in <transmission><actuator>, as "
+                "Drake reads it");
+  expectWarning(edited("</robot>", "<xacro:macro name=\"m\"/></robot>"), "<xacro:macro",
+                "the document has xacro: elements: it is a xacro file, not URDF; expand it first (xacro FILE.xacro > "
+                "FILE.urdf)");
+  const std::string declared = edited("<geardyn:rotor axial_inertia=\"5e-5\"",
+                                      "<geardyn:rotor xmlns:geardyn=\"https://github.com/geardyn/geardyn\" axial_inertia=\"5e-5\"");
+  EXPECT_TRUE(warningsOf(declared).empty());
+}
+
+TEST(UrdfWarnings, WithoutAReportTheyGoToStandardError) {
+  std::ostringstream captured;
+  std::streambuf* const previous = std::cerr.rdbuf(captured.rdbuf());
+  geardyn::urdf::loadString(edited("<geardyn:rotor axial_inertia=\"5e-5\"", "<geardyn:rotr axial_inertia=\"5e-5\""),
+                            "robot.urdf");
+  std::cerr.rdbuf(previous);
+  EXPECT_NE(captured.str().find("robot.urdf:"), std::string::npos) << captured.str();
+  EXPECT_NE(captured.str().find("unknown geardyn element 'geardyn:rotr'"), std::string::npos) << captured.str();
+}
+
+// ---- Inertias -------------------------------------------------------------------
+
+std::string withL3Inertia(const std::string& inertia) {
+  return edited("ixx=\"0.002\" ixy=\"0\" ixz=\"0\" iyy=\"0.002\" iyz=\"0\" izz=\"0.001\"", inertia);
+}
+
+TEST(UrdfInertia, SemiDefiniteAndRoundOffLoadSilently) {
+  // A slender rod along z (Izz = 0), a point mass, and a violation at the level of round-off.
+  for (const char* inertia : {"ixx=\"0.002\" ixy=\"0\" ixz=\"0\" iyy=\"0.002\" iyz=\"0\" izz=\"0\"",
+                              "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"",
+                              "ixx=\"0.001\" ixy=\"0\" ixz=\"0\" iyy=\"0.001\" iyz=\"0\" izz=\"0.0020000000001\"",
+                              "ixx=\"-1e-20\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\""}) {
+    EXPECT_TRUE(warningsOf(withL3Inertia(inertia)).empty()) << inertia;
+  }
+}
+
+// A point mass off the link origin, lumped through a fixed joint (iCub's feet): the lumped
+// tensor has round-off of ~1e-20 in it and must load.
+TEST(UrdfInertia, LumpedPointMassOffTheOrigin) {
+  const std::string xml = withTransmission(
+      "<joint name=\"sole\" type=\"fixed\"><parent link=\"l3\"/><child link=\"foot\"/>"
+      "<origin xyz=\"0.0311 -0.0123 0.0717\" rpy=\"0.3 -1.1 2.2\"/></joint>"
+      "<link name=\"foot\"><inertial><origin xyz=\"0.0137 0.0291 -0.0049\" rpy=\"1.3 0.2 -0.7\"/>"
+      "<mass value=\"0.0173\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial></link>");
+  LoadReport report;
+  const auto model = geardyn::urdf::loadString(xml, "robot.urdf", {}, &report);
+  EXPECT_TRUE(report.warnings.empty());
+  EXPECT_GT(model.linkInertial(3).mass, 0.8);
+}
+
+TEST(UrdfInertia, UnrealisableLoadsWithAWarningAndStrictRefuses) {
+  const std::string triangle = withL3Inertia("ixx=\"0.002\" ixy=\"0\" ixz=\"0\" iyy=\"0.002\" iyz=\"0\" izz=\"0.01\"");
+  expectWarning(triangle, "ixx=\"0.002\" ixy=\"0\" ixz=\"0\" iyy=\"0.002\" iyz=\"0\" izz=\"0.01\"",
+                "link 'l3': no rigid body has this inertia (principal moments 0.002, 0.002, 0.01 violate the triangle "
+                "inequality: 0.002 + 0.002 < 0.01); it is loaded as written");
+  const std::string negative = withL3Inertia("ixx=\"0.002\" ixy=\"0\" ixz=\"0\" iyy=\"-0.001\" iyz=\"0\" izz=\"0.002\"");
+  expectWarning(negative, "iyy=\"-0.001\" iyz",
+                "link 'l3': no rigid body has this inertia (principal moments -0.001, 0.002, 0.002: -0.001 is "
+                "negative); it is loaded as written");
+  EXPECT_NEAR(geardyn::urdf::loadString(negative, "robot.urdf", {}, nullptr).linkInertial(3).inertia(1, 1), -0.001, 1e-15);
+}
+
+// ---- SRDF -----------------------------------------------------------------------
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + "urdf_test_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(UrdfSrdf, RotorParamsAsPinocchioReadsThem) {
+  LoadOptions options;
+  options.srdf = writeFile("rotors.srdf", R"(<robot name="tree">
+  <group_state name="home" group="all">
+    <joint name="shoulder" value="0.5"/>
+    <joint name="root_joint" value="0 0 1 0 0 0 1"/>
+    <joint name="bracket" value="0"/>
+  </group_state>
+  <rotor_params>
+    <joint name="elbow_b" mass="2e-4" gear_ratio="90"/>
+    <joint name="wrist" mass="0" gear_ratio="0"/>
+    <joint name="shoulder" mass="1e-3" gear_ratio="0"/>
+    <joint name="bracket" mass="1e-4" gear_ratio="10"/>
+  </rotor_params>
+</robot>)");
+  LoadReport report;
+  const auto model = geardyn::urdf::loadString(kTree, "robot.urdf", options, &report);
+  const auto& elbow = *model.rotor(4);
+  EXPECT_EQ(elbow.gear_ratio, 90);
+  EXPECT_EQ(elbow.axial_inertia, 2e-4);
+  EXPECT_EQ(elbow.mass, 0.3);  // the geometry of <geardyn:rotor> stays
+  EXPECT_EQ(model.rotor(3)->gear_ratio, 80);  // gear ratio 0: ignored
+  ASSERT_EQ(report.warnings.size(), 3u);
+  EXPECT_EQ(report.warnings[0].text(), options.srdf + ":8: <rotor_params> joint 'elbow_b' replaces the rotor inertia "
+                                                      "and gear ratio of transmission 'elbow_b_transmission'");
+  EXPECT_EQ(report.warnings[1].text(), options.srdf + ":10: <rotor_params> joint 'shoulder': gear_ratio is 0, so the "
+                                                      "rotor does not turn with the joint and reflects no inertia: ignored");
+  EXPECT_EQ(report.warnings[2].text(), options.srdf + ":11: <rotor_params> joint 'bracket' is fixed: ignored");
+  ASSERT_EQ(report.group_states.size(), 1u);
+  const auto& home = report.group_states[0];
+  EXPECT_EQ(home.name, "home");
+  EXPECT_EQ(home.group, "all");
+  ASSERT_EQ(home.values.size(), 1u);
+  EXPECT_EQ(home.values[0], std::make_pair(std::string("shoulder"), 0.5));
+  EXPECT_EQ(home.ignored, (std::vector<std::string>{"root_joint", "bracket"}));
+}
+
+TEST(UrdfSrdf, ErrorsNameTheSrdf) {
+  LoadOptions options;
+  options.srdf = writeFile("bad.srdf", "<robot name=\"tree\">\n<rotor_params>\n<joint name=\"wrist\" mass=\"x\" "
+                                       "gear_ratio=\"2\"/>\n<joint name=\"slide\" gear_ratio=\"2\"/>\n</rotor_params>\n"
+                                       "<group_state name=\"s\"><joint name=\"wrist\" value=\"1 2\"/></group_state></robot>");
+  const auto errors = loadError(kTree, options).diagnostics();
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].text(), options.srdf + ":3: <rotor_params> joint 'wrist': mass='x' is not a number");
+  EXPECT_EQ(errors[1].text(), options.srdf + ":4: <rotor_params> joint 'slide' has no mass attribute");
+  options.srdf = writeFile("state.srdf", "<robot name=\"tree\">\n<group_state name=\"s\">\n<joint name=\"wrist\" "
+                                         "value=\"1 2\"/></group_state></robot>");
+  expectError(kTree, options.srdf + ":3: <group_state name='s'> joint 'wrist' has 2 values: it moves along one coordinate",
+              options);
+  options.srdf = "/no/such.srdf";
+  expectError(kTree, "/no/such.srdf: cannot open the file", options);
+}
+
+TEST(UrdfDynamics, DampingAndFrictionAreReported) {
+  LoadReport report;
+  geardyn::urdf::loadString(edited("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/><dynamics damping=\"0.5\" friction=\"0.1\"/>"),
+                            "robot.urdf", {}, &report);
+  ASSERT_EQ(report.dynamics.size(), 1u);
+  EXPECT_EQ(report.dynamics[0].joint, "wrist");
+  EXPECT_EQ(report.dynamics[0].damping, 0.5);
+  EXPECT_EQ(report.dynamics[0].friction, 0.1);
 }
 
 }  // namespace urdf_test

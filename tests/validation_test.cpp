@@ -130,11 +130,7 @@ TEST(Validation, LinkInertialMustBePhysical) {
   Inertial<double> indefinite = validInertial();
   indefinite.inertia(1, 1) = -0.03;
   expectJointRejected(JointType::Revolute, 2, Placement<double>(), Vector3d::UnitZ(), indefinite,
-                      "link 3 ('hand'): inertial: inertia is not positive definite");
-  Inertial<double> rod = validInertial();
-  rod.inertia = Vector3d(0.0, 0.1, 0.1).asDiagonal();
-  expectJointRejected(JointType::Revolute, 2, Placement<double>(), Vector3d::UnitZ(), rod,
-                      "inertia is not positive definite");
+                      "link 3 ('hand'): inertial: inertia: principal moments -0.03, 0.02, 0.04: -0.03 is negative");
   Inertial<double> asymmetric = validInertial();
   asymmetric.inertia(0, 1) = 0.001;
   expectJointRejected(JointType::Revolute, 2, Placement<double>(), Vector3d::UnitZ(), asymmetric,
@@ -142,16 +138,38 @@ TEST(Validation, LinkInertialMustBePhysical) {
   Inertial<double> impossible = validInertial();
   impossible.inertia = Vector3d(0.01, 0.01, 0.05).asDiagonal();
   expectJointRejected(JointType::Revolute, 2, Placement<double>(), Vector3d::UnitZ(), impossible,
-                      "link 3 ('hand'): inertial: inertia violates the triangle inequality");
+                      "link 3 ('hand'): inertial: inertia: principal moments 0.01, 0.01, 0.05 violate the triangle "
+                      "inequality: 0.01 + 0.01 < 0.05");
 }
 
-TEST(Validation, PointMassesAndMasslessLinksAreAccepted) {
+TEST(Validation, PointMassesRodsAndMasslessLinksAreAccepted) {
   ModelBuilder<double> builder = twoJoints();
   Inertial<double> point_mass;
   point_mass.mass = 1.0;
   builder.addJoint(JointType::Revolute, 2, Placement<double>(), Vector3d::UnitX(), point_mass);
   builder.addJoint(JointType::Prismatic, 3, Placement<double>(), Vector3d::UnitY(), Inertial<double>());
-  EXPECT_EQ(builder.build().dof(), 4);
+  Inertial<double> rod = validInertial();  // slender along x: positive semi-definite
+  rod.inertia = Vector3d(0.0, 0.1, 0.1).asDiagonal();
+  builder.addJoint(JointType::Revolute, 4, Placement<double>(), Vector3d::UnitZ(), rod);
+  Inertial<double> round_off = validInertial();  // the triangle inequality violated by 1e-12 of I_max
+  round_off.inertia = Vector3d(0.02, 0.03, 0.05 + 5e-14).asDiagonal();
+  builder.addJoint(JointType::Revolute, 5, Placement<double>(), Vector3d::UnitZ(), round_off);
+  EXPECT_EQ(builder.build().dof(), 6);
+}
+
+TEST(Validation, UnrealisableInertiasOnlyWhenAsked) {
+  ModelBuilder<double> builder = twoJoints();
+  Inertial<double> impossible = validInertial();
+  impossible.inertia = Vector3d(0.01, 0.01, 0.05).asDiagonal();
+  expectThrowsWith([&] { builder.addJoint(JointType::Revolute, 2, Placement<double>(), Vector3d::UnitZ(), impossible); },
+                   "violate the triangle inequality");
+  builder.acceptUnrealisableInertias();
+  builder.addJoint(JointType::Revolute, 2, Placement<double>(), Vector3d::UnitZ(), impossible);
+  Inertial<double> negative_mass = validInertial();
+  negative_mass.mass = -1.0;
+  expectThrowsWith([&] { builder.addJoint(JointType::Revolute, 3, Placement<double>(), Vector3d::UnitZ(), negative_mass); },
+                   "negative mass -1");
+  EXPECT_EQ(builder.build().linkInertial(3).inertia(2, 2), 0.05);
 }
 
 TEST(Validation, NamesMustBeUnique) {

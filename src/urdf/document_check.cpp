@@ -338,14 +338,18 @@ void checkJoints(const tinyxml2::XMLElement& robot, DocumentIndex& index, Diagno
 
 // One root, each link the child of at most one joint, no loops.
 void checkTree(const DocumentIndex& index, Diagnostics& diagnostics) {
+  std::vector<const JointEntry*> in_document_order;
+  for (const auto& entry : index.joints) in_document_order.push_back(&entry.second);
+  std::sort(in_document_order.begin(), in_document_order.end(),
+            [](const JointEntry* a, const JointEntry* b) { return a->element->GetLineNum() < b->element->GetLineNum(); });
   std::map<std::string, const JointEntry*> parent_joint;  // child link -> its joint
-  for (const auto& [name, joint] : index.joints) {
-    if (joint.child.empty() || !index.links.count(joint.child)) continue;
-    const auto [previous, inserted] = parent_joint.emplace(joint.child, &joint);
+  for (const JointEntry* joint : in_document_order) {
+    if (joint->child.empty() || !index.links.count(joint->child)) continue;
+    const auto [previous, inserted] = parent_joint.emplace(joint->child, joint);
     if (!inserted) {
-      const std::string first = attribute(*previous->second->element, "name");
-      diagnostics.error(*joint.element, "link '" + joint.child + "' is the child of joints '" + first + "' and '" + name +
-                                            "': closed loops are not supported");
+      diagnostics.error(*joint->element, "link '" + joint->child + "' is the child of joints '" +
+                                             attribute(*previous->second->element, "name") + "' and '" +
+                                             attribute(*joint->element, "name") + "': closed loops are not supported");
     }
   }
   std::vector<std::string> roots;

@@ -35,8 +35,11 @@ class Transmission {
     type_ = type && type->GetText() ? type->GetText() : attribute(element, "type");
     actuator_ = element.FirstChildElement("actuator");
     rotor_ = actuator_ ? actuator_->FirstChildElement("geardyn:rotor") : nullptr;
-    const auto* drake_inertia = actuator_ ? actuator_->FirstChildElement("drake:rotor_inertia") : nullptr;
-    carries_inertia_ = drake_inertia || (rotor_ && (rotor_->Attribute("axial_inertia") || rotor_->Attribute("mass")));
+    for (const auto* actuator : actuators_) {
+      const auto* rotor = actuator->FirstChildElement("geardyn:rotor");
+      carries_inertia_ = carries_inertia_ || actuator->FirstChildElement("drake:rotor_inertia") ||
+                         (rotor && (rotor->Attribute("axial_inertia") || rotor->Attribute("mass")));
+    }
   }
 
   const std::string& label() const { return label_; }
