@@ -1,10 +1,23 @@
 # Cross-check against Pinocchio, when the `pin` wheel is installed
-# (`python3 -m pip install pin example-robot-data`, as .ci/run does).
+# (`python3 -m pip install pin==4.1.0 example-robot-data==6.0.0`, as .ci/run does).
 #
-# With rotors removed geardyn's rnea must equal pinocchio::rnea to 1e-9 on the bundled
-# URDFs (examples/models/*.urdf) and on example-robot-data's panda and ur5; the rigid
-# and approximate rotor models must equal Pinocchio with the rotors' rigid bodies added
-# to its inertias and armature k_r² I_m; the complete model must differ on puma560.
+# pinocchio_corpus: every URDF that example-robot-data ships (globbed here, at configure
+# time) that pinocchio::urdf::buildModel loads, geardyn must load as it is, and geardyn's
+# torques with rotors removed must equal pinocchio::rnea to 1e-9 on random states, joints
+# matched by name (mimic joints independent in both, Pinocchio's default); a file that
+# Pinocchio refuses is listed, not compared. Where the package's SRDF has <rotor_params>,
+# geardyn loads it too (LoadOptions::srdf) and its approximate model must equal Pinocchio
+# after pinocchio::srdf::loadRotorParameters. The SRDF of a URDF is the one of the same
+# stem in the package's srdf/ directory, else the package's only SRDF: example-robot-data's
+# loaders pair talos.srdf with the talos_data URDFs (this rule adds
+# talos_reduced_corrected.urdf) and simple_humanoid.srdf with simple_humanoid.urdf, the
+# only pairs whose SRDF has <rotor_params>. (The 6.0.0 wheel has no Python loaders to ask.)
+#
+# pinocchio_crosscheck.<model>: the bundled URDFs (examples/models/*.urdf), a test tree
+# and Drake's iiwa 14 and Panda (tests/models/drake): geardyn with rotors removed equals
+# pinocchio::rnea to 1e-9; the rigid and approximate rotor models equal Pinocchio with the
+# rotors' rigid bodies added to its inertias and armature k_r² I_m; the complete model
+# must differ on puma560, elbow and the tree.
 #
 # Two processes, two builds. The pin wheel ships urdfdom 6, TinyXML2 11 and
 # console_bridge of its own, while geardyn::urdf links Debian's urdfdom 3 and TinyXML2 9:
@@ -17,10 +30,28 @@
 #     its model and torques as text.
 # Each translation unit thus sees one Eigen: dump.cpp geardyn's, compare.cpp the one
 # pinocchio's config finds (Debian's when the wheel brings none).
+#
+# Without the wheel the cross-check reports itself as skipped, unless it is required:
+# GEARDYN_REQUIRE_PINOCCHIO=ON, or the environment variable GEARDYN_REQUIRE_PINOCCHIO=1
+# at configure time (.ci/run sets it: ./run passes no CMake arguments), makes configure
+# fail when Pinocchio or example-robot-data is not found. A tree that turns the
+# cross-check off (GEARDYN_PINOCCHIO_CROSSCHECK=OFF, as ./run sanitize and tsan do) is
+# not affected.
 
 option(GEARDYN_PINOCCHIO_CROSSCHECK "Cross-check rnea against Pinocchio when the pin wheel is found" ON)
+option(GEARDYN_REQUIRE_PINOCCHIO
+  "Fail at configure time when Pinocchio or example-robot-data is not found (also: environment GEARDYN_REQUIRE_PINOCCHIO=1)" OFF)
 set(GEARDYN_PINOCCHIO_PREFIX "" CACHE PATH
   "The pin wheel's cmeel prefix (.../site-packages/cmeel.prefix); empty: ask python3")
+# The versions .ci/run installs; others work, with a note.
+set(pinned_pinocchio_version 4.1.0)
+set(pinned_robot_data_version 6.0.0)
+set(pinned_packages "pin==${pinned_pinocchio_version} example-robot-data==${pinned_robot_data_version}")
+
+set(require_pinocchio OFF)
+if(GEARDYN_REQUIRE_PINOCCHIO OR "$ENV{GEARDYN_REQUIRE_PINOCCHIO}")
+  set(require_pinocchio ON)
+endif()
 
 set(pinocchio_prefix "${GEARDYN_PINOCCHIO_PREFIX}")
 set(robots_dir "")
@@ -90,16 +121,27 @@ print("|".join(s.replace(os.sep, "/") for s in sites))
   endif()
 endif()
 
+if(require_pinocchio AND GEARDYN_PINOCCHIO_CROSSCHECK)
+  if(skip_reason)
+    message(FATAL_ERROR "The Pinocchio cross-check is required (GEARDYN_REQUIRE_PINOCCHIO) but cannot run: "
+      "${skip_reason}. Install the wheels into the python3 found first on PATH "
+      "(python3 -m pip install ${pinned_packages}) or set GEARDYN_PINOCCHIO_PREFIX.")
+  elseif(NOT robots_dir)
+    message(FATAL_ERROR "The Pinocchio cross-check is required (GEARDYN_REQUIRE_PINOCCHIO) but example-robot-data "
+      "was not found beside Pinocchio in ${pinocchio_prefix} (python3 -m pip install ${pinned_packages}).")
+  endif()
+endif()
+
 if(skip_reason)
   if(skip_reason MATCHES "^Pinocchio not found")
-    message(STATUS "${skip_reason}: the Pinocchio cross-check is skipped (pip install pin example-robot-data to enable it)")
+    message(STATUS "${skip_reason}: the Pinocchio cross-check is skipped (python3 -m pip install ${pinned_packages} to enable it)")
   else()
     message(STATUS "Pinocchio cross-check skipped: ${skip_reason}")
   endif()
   # Shown by ctest as "***Skipped", and listed under "The following tests did not run".
   add_test(NAME pinocchio_crosscheck_skipped
     COMMAND "${CMAKE_COMMAND}" -E echo
-      "Pinocchio cross-check skipped: ${skip_reason} (python3 -m pip install pin example-robot-data to enable it)")
+      "Pinocchio cross-check skipped: ${skip_reason} (python3 -m pip install ${pinned_packages} to enable it)")
   set_tests_properties(pinocchio_crosscheck_skipped PROPERTIES
     SKIP_REGULAR_EXPRESSION "cross-check skipped" LABELS pinocchio)
   return()
@@ -112,6 +154,9 @@ if(EXISTS "${pinocchio_config_dir}/pinocchioConfigVersion.cmake")
   string(REGEX REPLACE "^[^\"]*\"([0-9.]+)\".*" "\\1" pinocchio_version "${version_line}")
 endif()
 message(STATUS "Pinocchio ${pinocchio_version} found in ${pinocchio_prefix}: the Pinocchio cross-check is on")
+if(NOT pinocchio_version VERSION_EQUAL pinned_pinocchio_version)
+  message(STATUS "Pinocchio cross-check: Pinocchio ${pinocchio_version}, not ${pinned_pinocchio_version} as .ci/run installs")
+endif()
 
 # ---- The geardyn side: geardyn::urdf, no Pinocchio ------------------------------
 
@@ -144,53 +189,89 @@ ExternalProject_Add(geardyn-pinocchio-compare
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS "${compare_exe}")
 
-# ---- The models -------------------------------------------------------------------
+# ---- The example-robot-data corpus --------------------------------------------
 
-file(GLOB bundled_urdfs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/models/*.urdf")
-set(external_urdfs "")
 if(robots_dir)
-  foreach(relative IN ITEMS panda_description/urdf/panda.urdf ur_description/urdf/ur5_robot.urdf)
-    if(EXISTS "${robots_dir}/${relative}")
-      list(APPEND external_urdfs "${robots_dir}/${relative}")
+  set(robot_data_version "")
+  if(EXISTS "${robots_dir}/../package.xml")
+    file(STRINGS "${robots_dir}/../package.xml" version_line REGEX "<version>" LIMIT_COUNT 1)
+    string(REGEX REPLACE ".*<version>([^<]*)</version>.*" "\\1" robot_data_version "${version_line}")
+  endif()
+  if(NOT robot_data_version VERSION_EQUAL pinned_robot_data_version)
+    message(STATUS "Pinocchio cross-check: example-robot-data ${robot_data_version}, not "
+      "${pinned_robot_data_version} as .ci/run installs")
+  endif()
+
+  # One line a file: the URDF, and a tab and its SRDF when that has <rotor_params>.
+  file(GLOB_RECURSE corpus_urdfs CONFIGURE_DEPENDS "${robots_dir}/*.urdf")
+  list(SORT corpus_urdfs)
+  set(corpus_text "")
+  set(corpus_pairs "")
+  foreach(urdf IN LISTS corpus_urdfs)
+    file(RELATIVE_PATH relative "${robots_dir}" "${urdf}")
+    string(REGEX REPLACE "/.*" "" package "${relative}")
+    get_filename_component(stem "${urdf}" NAME_WLE)
+    file(GLOB package_srdfs "${robots_dir}/${package}/srdf/*.srdf")
+    list(LENGTH package_srdfs srdf_count)
+    set(srdf "")
+    if(EXISTS "${robots_dir}/${package}/srdf/${stem}.srdf")
+      set(srdf "${robots_dir}/${package}/srdf/${stem}.srdf")
+    elseif(srdf_count EQUAL 1)
+      list(GET package_srdfs 0 srdf)
+    endif()
+    if(srdf)
+      file(READ "${srdf}" srdf_text)
+      string(FIND "${srdf_text}" "<rotor_params" at)
+      if(at EQUAL -1)
+        set(srdf "")
+      endif()
+    endif()
+    if(srdf)
+      string(APPEND corpus_text "${urdf}\t${srdf}\n")
+      file(RELATIVE_PATH srdf_relative "${robots_dir}" "${srdf}")
+      list(APPEND corpus_pairs "${relative} + ${srdf_relative}")
     else()
-      message(STATUS "Pinocchio cross-check: example-robot-data has no ${relative}")
+      string(APPEND corpus_text "${urdf}\n")
     endif()
   endforeach()
+  list(LENGTH corpus_urdfs corpus_count)
+  list(LENGTH corpus_pairs pair_count)
+  message(STATUS "Pinocchio cross-check: example-robot-data ${robot_data_version}, ${corpus_count} URDF files, "
+    "${pair_count} with SRDF rotor parameters")
+  foreach(pair IN LISTS corpus_pairs)
+    message(STATUS "  ${pair}")
+  endforeach()
+  set(corpus_list "${CMAKE_CURRENT_BINARY_DIR}/example_robot_data_corpus.txt")
+  set(old "")
+  if(EXISTS "${corpus_list}")
+    file(READ "${corpus_list}" old)
+  endif()
+  if(NOT old STREQUAL corpus_text)  # rewrite only a changed list
+    file(WRITE "${corpus_list}" "${corpus_text}")
+  endif()
+  add_test(NAME pinocchio_corpus
+    COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>" --corpus "${corpus_list}"
+      --root "${robots_dir}" --label "example-robot-data ${robot_data_version}")
+  set_tests_properties(pinocchio_corpus PROPERTIES TIMEOUT 300 LABELS pinocchio)
 else()
   message(STATUS "Pinocchio cross-check: example-robot-data not found, only the bundled models "
-    "(pip install example-robot-data)")
-  add_test(NAME pinocchio_crosscheck.example_robot_data_skipped
+    "(python3 -m pip install ${pinned_packages})")
+  add_test(NAME pinocchio_corpus_skipped
     COMMAND "${CMAKE_COMMAND}" -E echo
-      "Pinocchio cross-check of panda and ur5 skipped: example-robot-data not found (pip install example-robot-data)")
-  set_tests_properties(pinocchio_crosscheck.example_robot_data_skipped PROPERTIES
+      "Pinocchio cross-check of example-robot-data skipped: example-robot-data not found (python3 -m pip install ${pinned_packages})")
+  set_tests_properties(pinocchio_corpus_skipped PROPERTIES
     SKIP_REGULAR_EXPRESSION "skipped" LABELS pinocchio)
 endif()
 
-# geardyn rejects <mimic> (panda's second finger); both libraries then load a copy
-# without it, where that finger is a joint of its own.
-set(models "")
-foreach(urdf IN LISTS external_urdfs)
-  file(READ "${urdf}" text)
-  string(REGEX REPLACE "<mimic[^>]*/>" "" stripped "${text}")
-  if(stripped STREQUAL text)
-    list(APPEND models "${urdf}")
-  else()
-    get_filename_component(name "${urdf}" NAME)
-    set(copy "${CMAKE_CURRENT_BINARY_DIR}/urdf/${name}")
-    set(old "")
-    if(EXISTS "${copy}")
-      file(READ "${copy}" old)
-    endif()
-    if(NOT old STREQUAL stripped)  # rewrite only a changed copy: no needless re-runs
-      file(WRITE "${copy}" "${stripped}")
-    endif()
-    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${urdf}")
-    list(APPEND models "${copy}")
-  endif()
-endforeach()
+# ---- The models -------------------------------------------------------------------
+
+file(GLOB bundled_urdfs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/models/*.urdf")
 # models/tree.urdf: a test-only tree with what the bundled chains lack (see its header).
 file(GLOB test_urdfs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/models/*.urdf")
-list(APPEND models ${bundled_urdfs} ${test_urdfs})
+# Drake's iiwa 14 and Panda, with drake:gear_ratio and drake:rotor_inertia on every joint
+# (tests/models/drake/README.md).
+file(GLOB drake_urdfs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tests/models/drake/*.urdf")
+set(models ${bundled_urdfs} ${test_urdfs} ${drake_urdfs})
 
 foreach(urdf IN LISTS models)
   get_filename_component(stem "${urdf}" NAME_WE)
@@ -199,6 +280,9 @@ foreach(urdf IN LISTS models)
     # Rotors whose spin couples with their carrier's rotation: the complete model must
     # differ from Pinocchio's armature model, or the comparison proves nothing.
     set(extra --expect-coupling)
+  elseif(stem MATCHES "^(iiwa14_no_collision|panda_arm)$")
+    # Every joint has its rotor: the approximate comparison is not vacuous.
+    set(extra --expect-armature 7)
   endif()
   add_test(NAME pinocchio_crosscheck.${stem}
     COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>" --urdf "${urdf}" ${extra})

@@ -2,9 +2,11 @@
 // with geardyn::urdf::loadFile and prints, in a line format the comparator parses, the
 // joints, the rotors and, for random states, the torques of every rotor model.
 //
-// Usage: geardyn-pinocchio-dump <file.urdf> <samples> <seed>
+// Usage: geardyn-pinocchio-dump <file.urdf> <samples> <seed> [<file.srdf>]
+//   (with an SRDF: loaded with LoadOptions::srdf, its <rotor_params> giving rotors)
 //
 //   geardyn-pinocchio-dump 1
+//   warning <text>                                    (each LoadReport warning, one line)
 //   gravity gx gy gz
 //   dof n
 //   joint i name revolute|prismatic                   (i = 1..n, geardyn's numbering)
@@ -17,7 +19,9 @@
 //   tau_rigid ... / tau_approximate ... / tau_complete ...
 //   end
 //
-// On a load error it prints "error <message>" and exits 1.
+// On a load error it prints "error <message>" (every problem, on one line) and exits 1.
+// The loader writes nothing to stderr (its warnings go to a LoadReport), so compare, which
+// reads stdout and stderr together, sees only lines of this format.
 #include <geardyn/geardyn.hpp>
 #include <geardyn/urdf.hpp>
 
@@ -33,9 +37,19 @@ using geardyn::JointType;
 using geardyn::Model;
 using geardyn::RotorModel;
 
-// The model with every rotor removed: same joints, placements, axes and link inertials.
+// One line: newlines of a multi-line message become spaces.
+std::string oneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return text;
+}
+
+// The model with every rotor removed: same joints, placements, axes and link inertials
+// (also those that no rigid body has, which the loader loads with a warning).
 Model<double> withoutRotors(const Model<double>& model) {
   geardyn::ModelBuilder<double> builder(model.linkName(0));
+  builder.acceptUnrealisableInertias();
   for (int i = 1; i <= model.dof(); ++i) {
     builder.addJoint(model.jointType(i), model.parent(i), model.placement(i), model.axis(i), model.linkInertial(i),
                      model.jointName(i), model.linkName(i));
@@ -53,8 +67,8 @@ void print(const char* key, const Eigen::VectorXd& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::cerr << "usage: geardyn-pinocchio-dump <file.urdf> <samples> <seed>\n";
+  if (argc != 4 && argc != 5) {
+    std::cerr << "usage: geardyn-pinocchio-dump <file.urdf> <samples> <seed> [<file.srdf>]\n";
     return 2;
   }
   const std::string path = argv[1];
@@ -63,7 +77,13 @@ int main(int argc, char** argv) {
 
   std::printf("geardyn-pinocchio-dump 1\n");
   try {
-    const Model<double> model = geardyn::urdf::loadFile(path);
+    geardyn::urdf::LoadOptions options;
+    if (argc == 5) options.srdf = argv[4];
+    geardyn::urdf::LoadReport report;
+    const Model<double> model = geardyn::urdf::loadFile(path, options, &report);
+    for (const geardyn::urdf::Diagnostic& warning : report.warnings) {
+      std::printf("warning %s\n", oneLine(warning.text()).c_str());
+    }
     const Model<double> bare = withoutRotors(model);
     const int n = model.dof();
     const Eigen::Vector3d& g = model.gravity();
@@ -109,11 +129,7 @@ int main(int argc, char** argv) {
     std::printf("end\n");
     return 0;
   } catch (const std::exception& e) {
-    std::string message = e.what();
-    for (char& c : message) {
-      if (c == '\n') c = ' ';
-    }
-    std::printf("error %s\n", message.c_str());
+    std::printf("error %s\n", oneLine(e.what()).c_str());
     return 1;
   }
 }
