@@ -33,19 +33,43 @@ inline bool startsWith(const std::string& text, const std::string& prefix) {
   return text.compare(0, prefix.size(), prefix) == 0;
 }
 
-/// loadString on `xml`. A model that loads must be usable: rnea at rest (q = dq = ddq = 0,
-/// only gravity) and in motion (all ones) is finite in every rotor model. An Error must
-/// name the document first, as include/geardyn/urdf.hpp says.
+/// loadString on `xml`, normal and strict. A model that loads must be usable: rnea at
+/// rest (q = dq = ddq = 0, only gravity) and in motion (all ones) is finite in every rotor
+/// model. Every error and warning must name the document, as include/geardyn/urdf.hpp
+/// says; strict loading must succeed exactly when the normal load gave no warning.
 inline bool checkUrdf(const std::string& xml) {
   const std::string source = "fuzz.urdf";
+  const auto expectNamed = [&](const std::vector<urdf::Diagnostic>& found, const char* what) {
+    for (const urdf::Diagnostic& diagnostic : found) {
+      if (diagnostic.source != source || !startsWith(diagnostic.text(), source + ":")) {
+        throw Finding(std::string(what) + " does not start with the document's name: " + diagnostic.text());
+      }
+    }
+  };
   std::optional<Model<double>> model;
+  urdf::LoadReport report;
   try {
-    model.emplace(urdf::loadString(xml, source));
+    model.emplace(urdf::loadString(xml, source, {}, &report));
   } catch (const urdf::Error& error) {
-    if (!startsWith(error.what(), source + ":")) {
+    if (!startsWith(error.what(), source + ":") || error.diagnostics().empty()) {
       throw Finding(std::string("urdf::Error does not start with the document's name: ") + error.what());
     }
+    expectNamed(error.diagnostics(), "an error");
     return false;
+  }
+  expectNamed(report.warnings, "a warning");
+  urdf::LoadOptions strict;
+  strict.strict = true;
+  bool strict_loads = true;
+  try {
+    urdf::LoadReport strict_report;
+    urdf::loadString(xml, source, strict, &strict_report);
+  } catch (const urdf::Error&) {
+    strict_loads = false;
+  }
+  if (strict_loads != report.warnings.empty()) {
+    throw Finding(strict_loads ? "strict loading accepts a document that warns" : "strict loading refuses a document "
+                                                                                   "that loads without a warning");
   }
   const int n = model->dof();
   Data<double> data(*model);

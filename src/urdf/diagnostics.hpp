@@ -16,7 +16,8 @@
 
 namespace geardyn::urdf::detail {
 
-/// Errors and warnings of one document, in the order found. Strict: warnings are errors.
+/// Errors and warnings of one document, reported in the order of their lines. Strict:
+/// warnings are errors.
 /// After max_errors errors, further ones are only counted.
 class Diagnostics {
  public:
@@ -48,7 +49,7 @@ class Diagnostics {
   /// Throws Error with every error so far, if there is one.
   void throwIfErrors() const {
     if (errors_.empty()) return;
-    std::vector<Diagnostic> errors = errors_;
+    std::vector<Diagnostic> errors = inLineOrder(errors_);
     if (unreported_ > 0) {
       errors.push_back({source_, 0, "... and " + std::to_string(unreported_) + " more error" +
                                         (unreported_ == 1 ? "" : "s") + " (LoadOptions::max_errors)"});
@@ -56,9 +57,15 @@ class Diagnostics {
     throw Error(std::move(errors));
   }
 
-  std::vector<Diagnostic>& warnings() { return warnings_; }
+  /// The warnings, in the order of their lines.
+  std::vector<Diagnostic> warnings() const { return inLineOrder(warnings_); }
 
  private:
+  static std::vector<Diagnostic> inLineOrder(std::vector<Diagnostic> found) {
+    std::stable_sort(found.begin(), found.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
+    return found;
+  }
+
   std::string source_;
   bool strict_;
   int max_errors_;
