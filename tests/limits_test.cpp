@@ -162,7 +162,7 @@ TEST(Limits, HugeJointRatesAndAccelerationsStayAccurate) {
   }
 }
 
-// The documented behaviour for NaN and infinity (README, "Reliability"): the dynamics
+// The documented behaviour for NaN and infinity (docs/reliability.md, "Non-finite input"): the dynamics
 // functions check sizes, not values, and propagate non-finite inputs into their results;
 // forwardDynamics refuses a non-finite B; identify refuses a non-finite sample. Never a
 // crash.
