@@ -1,15 +1,19 @@
 /// @file
 /// The commands of the `geardyn` tool (docs/cli.md), once main.cpp has read the command
 /// line. They report problems by throwing: geardyn::urdf::Error for the model, csv::Error
-/// for the states, Error for the rest.
+/// for the states, UsageError for a command line the model refutes (a --joints name it
+/// does not have), Error for the rest. Warnings go to the stream `warnings`, one line each,
+/// "geardyn: warning: ...".
 #pragma once
 
 #include <geardyn/types.hpp>
+#include <geardyn/urdf.hpp>
 
 #include <iosfwd>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace geardyn::cli {
 
@@ -20,26 +24,75 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// `geardyn info MODEL`: writes to `out` the joints, rotors and augmented links of the
-/// model, and how far the usual diagonal-armature model is from the complete one over
+/// A mistake on the command line of `command` ("" before the command): reported with a
+/// pointer to its --help, exit status 2.
+class UsageError : public std::runtime_error {
+ public:
+  UsageError(const std::string& command, const std::string& message)
+      : std::runtime_error(command.empty() ? message : command + ": " + message), command_(command) {}
+  /// The command that shows the help: "geardyn --help", "geardyn torques --help".
+  std::string help() const { return command_.empty() ? "geardyn --help" : "geardyn " + command_ + " --help"; }
+
+ private:
+  std::string command_;
+};
+
+/// The model every command loads, and how: --srdf and --strict.
+struct ModelRequest {
+  std::string path;
+  urdf::LoadOptions options;
+};
+
+/// `geardyn info MODEL`: writes to `out` the joints (with their `<dynamics>`, if any),
+/// the SRDF's group states (with --srdf), the rotors and augmented links of the model,
+/// and how far the usual diagonal-armature model is from the complete one over
 /// info_samples random states drawn with info_seed.
-void info(const std::string& model_path, std::ostream& out);
+void info(const ModelRequest& model, std::ostream& out, std::ostream& warnings);
 
 inline constexpr int info_samples = 500;
 inline constexpr unsigned info_seed = 1;
 
+/// What `geardyn template` is asked for.
+struct TemplateRequest {
+  ModelRequest model;
+  /// --joints: the joints whose columns are wanted; none: every moving joint.
+  std::optional<std::vector<std::string>> joints;
+};
+
+/// `geardyn template`: writes to `out` the header of the states CSV that `geardyn torques`
+/// reads for the model (t, then q:, dq:, ddq: of each joint, in model order) and one row
+/// of a valid state: t = 0, dq = ddq = 0, q = 0, or the nearest joint limit where 0 is
+/// outside the limits.
+/// @throws UsageError for a --joints name that is not a moving joint of the model.
+void stateTemplate(const TemplateRequest& request, std::ostream& out, std::ostream& warnings);
+
+/// A --hold: joint `name` at `value`, or, without a value, the SRDF group state `name`.
+struct Hold {
+  std::string name;
+  std::optional<double> value;
+};
+
 /// What `geardyn torques` is asked to compute.
 struct TorquesRequest {
-  std::string model_path;
+  ModelRequest model;
   /// "-" for `standard_input`.
   std::string states_path;
   RotorModel rotor_model = RotorModel::Complete;
   /// Replaces the model's gravity (base frame, m/s²) if set.
   std::optional<Eigen::Vector3d> gravity;
+  /// --joints: the joints whose columns are read; none: every moving joint.
+  std::optional<std::vector<std::string>> joints;
+  /// --hold, in command-line order: the values of the joints not in `joints` (0 if none
+  /// gives one); a later one overrides an earlier one for the same joint.
+  std::vector<Hold> holds;
 };
 
-/// `geardyn torques`: reads the states, writes the CSV of torques to `out`. Nothing is
-/// written unless every row is valid.
-void torques(const TorquesRequest& request, std::istream& standard_input, std::ostream& out);
+/// `geardyn torques`: reads the states row by row and writes each row's torques to `out`
+/// as soon as it is computed, so that its memory does not grow with the number of rows.
+/// An error in a row is thrown after the rows before it were written. At the end, one
+/// warning if some rows were outside the joint limits.
+/// @throws UsageError for --joints and --hold names the model or the SRDF does not have,
+/// a --hold of a joint in --joints, --hold without --joints or a group state without --srdf.
+void torques(const TorquesRequest& request, std::istream& standard_input, std::ostream& out, std::ostream& warnings);
 
 }  // namespace geardyn::cli

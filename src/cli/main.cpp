@@ -1,6 +1,6 @@
 // `geardyn`, the command-line tool (docs/cli.md): reads the command line, runs the
 // command, reports errors. Exit status 0 on success, 1 for bad input, 2 for a bad
-// command line.
+// command line (also found by a command: a --joints name the model does not have).
 #include "commands.hpp"
 #include "csv.hpp"
 
@@ -18,6 +18,8 @@
 namespace {
 
 using geardyn::RotorModel;
+using geardyn::cli::Hold;
+using geardyn::cli::ModelRequest;
 using Arguments = std::vector<std::string>;
 
 const char* const kUsage = R"(Usage: geardyn <command> [options] [arguments]
@@ -29,20 +31,34 @@ Commands:
   info MODEL.urdf                joints, rotors and augmented links of the model, and
                                  how far the usual diagonal-armature model is from the
                                  complete one on it
+  template MODEL.urdf            the CSV header `geardyn torques` reads for the model and
+                                 one row of a valid state (zeros), to start a file from
   torques MODEL.urdf STATES.csv  joint torques for each row of positions, velocities
-                                 and accelerations
+                                 and accelerations, written as each row is read
+
+Options of every command:
+  --srdf FILE  read the SRDF file FILE as well: rotor inertias and gear ratios from its
+               <rotor_params> (as Pinocchio's loadRotorParameters), named configurations
+               from its <group_state>s (`geardyn torques --hold`)
+  --strict     every warning of the model loader is an error
 
 Options:
   -h, --help  show this help; `geardyn <command> --help` shows the command's
   --version   show the version
 
+The loader's warnings (ignored transmissions, mimic joints, unknown tags ...) go to
+standard error, one line each, "geardyn: warning: FILE:LINE: ...".
 Exit status: 0 on success, 1 for bad input (model, states), 2 for a bad command line.
 )";
 
-const char* const kInfoUsage = R"(Usage: geardyn info [-h|--help] MODEL.urdf
+const char* const kInfoUsage = R"(Usage: geardyn info [--srdf FILE] [--strict] [-h|--help] MODEL.urdf
 
 Prints what geardyn makes of MODEL.urdf:
   - the moving joints in model order: type, parent link, limits;
+  - the damping and friction of their <dynamics>, if any joint has one (they are not
+    part of tau: geardyn computes the rigid-body and rotor torques; add them yourself
+    if you need them);
+  - with --srdf, the SRDF's group states: how many joints each sets, which it ignores;
   - their rotors: gear ratio, axial and transverse inertia, mass, mount link, centre
     and spin axis;
   - the augmented links (each link with the rotor bodies it carries): mass, centre of
@@ -51,21 +67,47 @@ Prints what geardyn makes of MODEL.urdf:
     complete one: per joint, the largest |tau_complete - tau_usual| and |tau_complete|
     over a few hundred random states within the joint limits (the ranges are printed
     with the results). The seed is fixed: the output is the same on every run.
+
+Options:
+  --srdf FILE  rotor data (<rotor_params>) and group states from an SRDF file as well
+  --strict     every warning of the model loader is an error
+  -h, --help   show this help
+)";
+
+const char* const kTemplateUsage = R"(Usage: geardyn template [options] MODEL.urdf
+
+Writes to standard output the start of a STATES.csv for `geardyn torques MODEL.urdf`:
+the header t, q:<joint>..., dq:<joint>..., ddq:<joint>... (each moving joint in model
+order, or only those of --joints), and one row of a valid state: t = 0, dq = ddq = 0,
+q = 0 (or the nearest joint limit where 0 is outside the limits). It can be piped as it
+is: `geardyn template MODEL.urdf | geardyn torques MODEL.urdf -`.
+
+Options:
+  --joints A,B,...  only the columns of these joints (for `geardyn torques --joints`)
+  --srdf FILE       rotor data and group states from an SRDF file as well
+  --strict          every warning of the model loader is an error
+  -h, --help        show this help
 )";
 
 const char* const kTorquesUsage = R"(Usage: geardyn torques [options] MODEL.urdf STATES.csv
 
 Writes to standard output the joint torques tau = ID(q, dq, ddq) of MODEL.urdf for each
-row of STATES.csv ('-': standard input), as CSV.
+row of STATES.csv ('-': standard input), as CSV. Each row is written as soon as it is
+read, so the memory needed does not grow with the number of rows. A bad row stops the
+command with exit status 1 and an error naming the file and line, after the output of
+the rows before it: check the exit status before using the output.
 
 STATES.csv: a header row naming the columns, then one row per state. It needs, for
-every moving joint <joint> of the model, the columns q:<joint>, dq:<joint>, ddq:<joint>
-(rad, rad/s, rad/s^2, or m, m/s, m/s^2 for a prismatic joint), in any order. Other
-columns are ignored, except t, which is copied to the output. Numbers must be finite.
+every moving joint <joint> of the model (or of --joints), the columns q:<joint>,
+dq:<joint>, ddq:<joint> (rad, rad/s, rad/s^2, or m, m/s, m/s^2 for a prismatic joint),
+in any order (`geardyn template` writes them). Other columns are ignored, except t,
+which is copied to the output. Numbers must be finite. Rows with a q outside the joint
+limits or a |dq| above the velocity limit are computed all the same; one warning at the
+end says how many there were, and which was the first.
 
 Output: a header row with t (if STATES.csv has it) and tau:<joint> (N m, or N) for each
-joint in model order (as `geardyn info` lists them), then one row per input row, with
-17 significant digits (they read back to the same double).
+joint in model order (as `geardyn info` lists them; the held joints too), then one row
+per input row, with 17 significant digits (they read back to the same double).
 
 Options:
   --model complete|approximate|rigid
@@ -74,21 +116,23 @@ Options:
         k_r^2 I_m; rigid has the rotors as rigid bodies that do not spin
   --gravity GX GY GZ
         gravity acceleration in the base frame, in m/s^2 (default 0 0 -9.81)
+  --joints A,B,...
+        STATES.csv gives only these joints; every other moving joint is held at rest:
+        dq = ddq = 0, q = 0 or as --hold says
+  --hold JOINT=VALUE[,JOINT=VALUE...]
+  --hold STATE
+        (with --joints; repeatable) hold a joint at q = VALUE, or the joints that the
+        SRDF group state STATE sets (needs --srdf) at its values. Applied in order: a
+        later --hold overrides an earlier one for the same joint
+  --srdf FILE
+        rotor data (<rotor_params>) and group states from an SRDF file as well
+  --strict
+        every warning of the model loader is an error
   -h, --help
         show this help
 )";
 
-/// A mistake on the command line of `command` ("" before the command): reported with a
-/// pointer to its --help, exit status 2.
-class UsageError : public std::runtime_error {
- public:
-  UsageError(const std::string& command, const std::string& message)
-      : std::runtime_error(command.empty() ? message : command + ": " + message), command_(command) {}
-  std::string help() const { return command_.empty() ? "geardyn --help" : "geardyn " + command_ + " --help"; }
-
- private:
-  std::string command_;
-};
+using geardyn::cli::UsageError;
 
 bool isHelp(const std::string& arg) { return arg == "-h" || arg == "--help"; }
 
@@ -119,12 +163,92 @@ std::optional<Arguments> operands(const std::string& command, const Arguments& a
   return operands;
 }
 
+/// The value of the option args[i] (moving i to it); `what` says what it should be.
+const std::string& optionValue(const std::string& command, const Arguments& args, std::size_t& i, const char* what) {
+  if (i + 1 == args.size()) throw UsageError(command, args[i] + " needs a value: " + what);
+  return args[++i];
+}
+
+/// Reads the options of every command, --srdf FILE and --strict, into `model`; false for
+/// another option.
+bool modelOption(const std::string& command, const Arguments& args, std::size_t& i, ModelRequest& model) {
+  if (args[i] == "--srdf") {
+    model.options.srdf = optionValue(command, args, i, "FILE");
+    if (model.options.srdf.empty()) throw UsageError(command, "--srdf: the file name is empty");
+  } else if (args[i] == "--strict") {
+    model.options.strict = true;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+/// `value` split at its commas.
+std::vector<std::string> commaList(const std::string& value) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = value.find(',', start)) != std::string::npos; start = comma + 1) {
+    items.push_back(value.substr(start, comma - start));
+  }
+  items.push_back(value.substr(start));
+  return items;
+}
+
+/// The joint names of `--joints A,B,...`.
+std::vector<std::string> jointList(const std::string& command, const std::string& value) {
+  std::vector<std::string> joints = commaList(value);
+  for (const std::string& joint : joints) {
+    if (joint.empty()) throw UsageError(command, "--joints: an empty joint name in '" + value + "'");
+  }
+  return joints;
+}
+
+/// The holds of `--hold JOINT=VALUE,...` or `--hold STATE`: each comma-separated item with
+/// a '=' is a joint's value, one without is a group state.
+std::vector<Hold> holdList(const std::string& value) {
+  std::vector<Hold> holds;
+  for (const std::string& item : commaList(value)) {
+    const std::size_t equals = item.find('=');
+    if (item.empty()) throw UsageError("torques", "--hold: an empty item in '" + value + "'");
+    if (equals == std::string::npos) {
+      holds.push_back({item, std::nullopt});
+      continue;
+    }
+    if (equals == 0) throw UsageError("torques", "--hold: '" + item + "' has no joint name before '='");
+    try {
+      holds.push_back({item.substr(0, equals), geardyn::cli::csv::parseNumber(item.substr(equals + 1))});
+    } catch (const std::invalid_argument& error) {
+      throw UsageError("torques", "--hold " + item + ": " + error.what());
+    }
+  }
+  return holds;
+}
+
 int runInfo(const Arguments& args) {
-  const auto no_options = [](const Arguments&, std::size_t&) { return false; };
-  const std::optional<Arguments> files = operands("info", args, kInfoUsage, no_options);
+  ModelRequest model;
+  const auto option = [&model](const Arguments& args, std::size_t& i) { return modelOption("info", args, i, model); };
+  const std::optional<Arguments> files = operands("info", args, kInfoUsage, option);
   if (!files) return 0;
   if (files->size() != 1) throw UsageError("info", "expected one argument, MODEL.urdf");
-  geardyn::cli::info(files->front(), std::cout);
+  model.path = files->front();
+  geardyn::cli::info(model, std::cout, std::cerr);
+  return 0;
+}
+
+int runTemplate(const Arguments& args) {
+  geardyn::cli::TemplateRequest request;
+  const auto option = [&request](const Arguments& args, std::size_t& i) {
+    if (args[i] == "--joints") {
+      request.joints = jointList("template", optionValue("template", args, i, "joint names A,B,..."));
+      return true;
+    }
+    return modelOption("template", args, i, request.model);
+  };
+  const std::optional<Arguments> files = operands("template", args, kTemplateUsage, option);
+  if (!files) return 0;
+  if (files->size() != 1) throw UsageError("template", "expected one argument, MODEL.urdf");
+  request.model.path = files->front();
+  geardyn::cli::stateTemplate(request, std::cout, std::cerr);
   return 0;
 }
 
@@ -139,8 +263,7 @@ int runTorques(const Arguments& args) {
   geardyn::cli::TorquesRequest request;
   const auto option = [&request](const Arguments& args, std::size_t& i) {
     if (args[i] == "--model") {
-      if (i + 1 == args.size()) throw UsageError("torques", "--model needs a value: complete, approximate or rigid");
-      request.rotor_model = rotorModel(args[++i]);
+      request.rotor_model = rotorModel(optionValue("torques", args, i, "complete, approximate or rigid"));
     } else if (args[i] == "--gravity") {
       if (i + 3 >= args.size()) throw UsageError("torques", "--gravity needs 3 numbers: GX GY GZ");
       Eigen::Vector3d gravity;
@@ -152,18 +275,32 @@ int runTorques(const Arguments& args) {
         }
       }
       request.gravity = gravity;
+    } else if (args[i] == "--joints") {
+      request.joints = jointList("torques", optionValue("torques", args, i, "joint names A,B,..."));
+    } else if (args[i] == "--hold") {
+      const std::vector<Hold> holds = holdList(optionValue("torques", args, i, "JOINT=VALUE,... or a group state"));
+      request.holds.insert(request.holds.end(), holds.begin(), holds.end());
     } else {
-      return false;
+      return modelOption("torques", args, i, request.model);
     }
     return true;
   };
   const std::optional<Arguments> files = operands("torques", args, kTorquesUsage, option);
   if (!files) return 0;
   if (files->size() != 2) throw UsageError("torques", "expected two arguments, MODEL.urdf and STATES.csv");
-  request.model_path = (*files)[0];
+  request.model.path = (*files)[0];
   request.states_path = (*files)[1];
-  geardyn::cli::torques(request, std::cin, std::cout);
+  geardyn::cli::torques(request, std::cin, std::cout, std::cerr);
   return 0;
+}
+
+/// Writes each line of `message` to standard error, after "geardyn: ".
+void printError(const std::string& message) {
+  std::size_t start = 0;
+  for (std::size_t end; (end = message.find('\n', start)) != std::string::npos; start = end + 1) {
+    std::cerr << "geardyn: " << message.substr(start, end - start) << "\n";
+  }
+  std::cerr << "geardyn: " << message.substr(start) << "\n";
 }
 
 int run(const Arguments& args) {
@@ -182,6 +319,7 @@ int run(const Arguments& args) {
     return 0;
   }
   if (command == "info") return runInfo(rest);
+  if (command == "template") return runTemplate(rest);
   if (command == "torques") return runTorques(rest);
   throw UsageError("", (command[0] == '-' ? "unknown option '" : "unknown command '") + command + "'");
 }
@@ -189,13 +327,17 @@ int run(const Arguments& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Standard input and output through their own buffers, not character by character
+  // through C's stdio: `torques` reads and writes every row through them. Nothing here
+  // writes through stdio.
+  std::ios::sync_with_stdio(false);
   try {
     return run(Arguments(argv + 1, argv + argc));
   } catch (const UsageError& error) {
     std::cerr << "geardyn: " << error.what() << "\nTry '" << error.help() << "'.\n";
     return 2;
   } catch (const std::exception& error) {
-    std::cerr << "geardyn: " << error.what() << "\n";
+    printError(error.what());  // a model's errors: one line each
     return 1;
   }
 }

@@ -1,7 +1,10 @@
 // The `geardyn` tool end to end: runs the built binary (GEARDYN_CLI) on the bundled
-// models and trajectories and on small files written here, and checks its output against
-// the library's rnea on the model geardyn::urdf::loadFile gives, and its error messages
-// and exit statuses. The CSV is read here independently of the tool's own reader.
+// models and trajectories and on small files written here (URDF, SRDF, CSV), and checks
+// its output against the library's rnea on the model geardyn::urdf::loadFile gives, its
+// warnings, error messages and exit statuses, `template` piped into `torques`,
+// --joints/--hold, and that `torques` streams: a 10^6-row input written into its standard
+// input through a pipe, its peak memory against a 10^4-row one. The CSV is read here
+// independently of the tool's own reader.
 #include <geardyn/geardyn.hpp>
 #include <geardyn/urdf.hpp>
 
@@ -10,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -130,6 +134,21 @@ class Cli : public ::testing::Test {
     EXPECT_NE(result.err.find(message), std::string::npos)
         << command << "\nexpected in stderr: " << message << "\nstderr: " << result.err;
     EXPECT_EQ(result.out, "") << command;
+  }
+
+  /// Runs `geardyn args...` (standard input from `input` if given), which must fail with
+  /// status 1 and `message` in its standard error after writing the output header and
+  /// `rows` rows (the rows before the bad one: `torques` streams).
+  void expectFailureAfterRows(const Strings& args, const std::string& message, std::size_t rows,
+                              const std::string& input = "") const {
+    const Outcome result = run(args, input);
+    std::string command = "geardyn";
+    for (const std::string& arg : args) command += " " + arg;
+    EXPECT_EQ(result.status, 1) << command << "\n" << result.err;
+    EXPECT_NE(result.err.find(message), std::string::npos)
+        << command << "\nexpected in stderr: " << message << "\nstderr: " << result.err;
+    EXPECT_EQ(std::count(result.out.begin(), result.out.end(), '\n'), static_cast<std::ptrdiff_t>(rows + 1))
+        << command << ": the header and " << rows << " rows before the error\n" << result.out;
   }
 
   fs::path dir_;
@@ -376,31 +395,35 @@ TEST_F(Cli, BadStates) {
   const auto states = [this](const std::string& text) { return file("STATES.csv", text); };
   const std::string path = (dir_ / "STATES.csv").string();
 
+  // Problems of the header: nothing written.
   Strings without_dq(kElbowColumns);
   without_dq.erase(without_dq.begin() + 6);  // dq:elbow
   expectFailure({"torques", model, states(elbowStates(without_dq))}, 1, "geardyn: " + path + ": no column 'dq:elbow'");
-
   const std::string row = "0,0.1,0.2,0.3,1,2,3,-1,-2,-3\n";
-  expectFailure({"torques", model, states(header + row + row + "0,0.1,0.2,abc,1,2,3,-1,-2,-3\n")}, 1,
-                path + ":4: column 'q:elbow' (4): 'abc' is not a number");
-  expectFailure({"torques", model, states(header + row + "0,0.1,0.2,1.5x,1,2,3,-1,-2,-3\n")}, 1,
-                path + ":3: column 'q:elbow' (4): '1.5x' is not a number");
-  expectFailure({"torques", model, states(header + "0,0.1,0.2,0.3,1,,3,-1,-2,-3\r\n")}, 1,
-                path + ":2: column 'dq:shoulder_pitch' (6): '' is not a number");
-  expectFailure({"torques", model, states(header + "0,0.1,0.2,0.3,1,2,3,-1,-2,nan\n")}, 1,
-                path + ":2: column 'ddq:elbow' (10): 'nan' is not a finite number");
-  expectFailure({"torques", model, states(header + "0,0.1,0.2,0.3,1,2,3,-1,-2,-inf\n")}, 1,
-                "(10): '-inf' is not a finite number");
-  expectFailure({"torques", model, states(header + row + "0,0.1,0.2,0.3,1,2,3,-1,-2\n")}, 1,
-                path + ":3: too few fields (9, the header has 10)");
-  expectFailure({"torques", model, states(header + "0,0.1,0.2,0.3,1,2,3,-1,-2,-3,4\n" + row)}, 1,
-                path + ":2: too many fields (11, the header has 10)");
   expectFailure({"torques", model, states("q:elbow," + header + "0," + row)}, 1,
                 path + ":1: column 'q:elbow' appears twice (columns 1 and 5)");
   expectFailure({"torques", model, states("")}, 1, path + ": empty file, expected a header row");
   expectFailure({"torques", model, "-"}, 1, "<stdin>: empty file");  // stdin is /dev/null
-  expectFailure({"torques", model, states(header + "0,0.1,0.2,0.3,1e300,2,3,-1,-2,-3\n")}, 1,
-                path + ":2: the torques are not finite numbers");
+
+  // A bad row: the rows before it are written (the tool streams), then the error.
+  expectFailureAfterRows({"torques", model, states(header + row + row + "0,0.1,0.2,abc,1,2,3,-1,-2,-3\n" + row)},
+                         path + ":4: column 'q:elbow' (4): 'abc' is not a number", 2);
+  expectFailureAfterRows({"torques", model, states(header + row + "0,0.1,0.2,1.5x,1,2,3,-1,-2,-3\n")},
+                         path + ":3: column 'q:elbow' (4): '1.5x' is not a number", 1);
+  expectFailureAfterRows({"torques", model, states(header + "0,0.1,0.2,0.3,1,,3,-1,-2,-3\r\n")},
+                         path + ":2: column 'dq:shoulder_pitch' (6): '' is not a number", 0);
+  expectFailureAfterRows({"torques", model, states(header + "0,0.1,0.2,0.3,1,2,3,-1,-2,nan\n")},
+                         path + ":2: column 'ddq:elbow' (10): 'nan' is not a finite number", 0);
+  expectFailureAfterRows({"torques", model, states(header + "0,0.1,0.2,0.3,1,2,3,-1,-2,-inf\n")},
+                         "(10): '-inf' is not a finite number", 0);
+  expectFailureAfterRows({"torques", model, states(header + row + "0,0.1,0.2,0.3,1,2,3,-1,-2\n")},
+                         path + ":3: too few fields (9, the header has 10)", 1);
+  expectFailureAfterRows({"torques", model, states(header + "0,0.1,0.2,0.3,1,2,3,-1,-2,-3,4\n" + row)},
+                         path + ":2: too many fields (11, the header has 10)", 0);
+  expectFailureAfterRows({"torques", model, states(header + row + "0,0.1,0.2,0.3,1e300,2,3,-1,-2,-3\n")},
+                         path + ":3: the torques are not finite numbers", 1);
+  expectFailureAfterRows({"torques", model, "-"}, "<stdin>:3: column 'q:elbow' (4): 'abc' is not a number", 1,
+                         states(header + row + "0,0.1,0.2,abc,1,2,3,-1,-2,-3\n"));
 }
 
 }  // namespace
