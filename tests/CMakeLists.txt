@@ -61,6 +61,9 @@ if(TARGET geardyn::urdf)
   list(APPEND unit_test_models urdf_test.cpp)
   target_link_libraries(unit_test PRIVATE geardyn::urdf)
   target_compile_definitions(unit_test PRIVATE GEARDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Drake's published iiwa 14 and Panda (tests/models/drake/README.md) load as Drake reads them.
+  list(APPEND unit_test_models drake_models_test.cpp)
+  target_compile_definitions(unit_test PRIVATE GEARDYN_DRAKE_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models/drake")
   if(TARGET geardyn_cli_csv)
     # Replays fuzz/regressions/ and the seed corpus fuzz/corpus/ through the fuzzers'
     # oracles (fuzz/checks.hpp): each loads or is refused with the documented error.
