@@ -308,6 +308,23 @@ const urdf::GroupState& groupState(const ModelRequest& request, const urdf::Load
                                   ")");
 }
 
+/// Warns about the joints not read (not in `read`) whose position `q` is outside their
+/// limits: `held[i]` if a --hold set joint i, else it is at 0 by default.
+void warnHeldOutsideLimits(const Model<double>& model, const std::vector<int>& read, const Eigen::VectorXd& q,
+                           const std::vector<bool>& held, std::ostream& warnings) {
+  for (int i = 1; i <= model.dof(); ++i) {
+    const auto range = positionRange(model, i);
+    if (!range || std::find(read.begin(), read.end(), i) != read.end()) continue;
+    if (q[i - 1] >= range->first && q[i - 1] <= range->second) continue;
+    const std::string limits = rangeText(range->first, range->second, model.jointType(i));
+    const std::string& name = model.jointName(i);
+    warn(warnings, held[i] ? "--hold: joint '" + name + "' is held at " + text(q[i - 1]) + ", outside its limits " +
+                                 limits
+                           : "--joints: joint '" + name + "', not in --joints, is held at 0, outside its limits " +
+                                 limits + " (--hold " + name + "=VALUE holds it elsewhere)");
+  }
+}
+
 /// The positions every row starts from: the --hold values of the joints that are not
 /// read (`read`: their numbers), 0 where no --hold gives one. Warns about a group state's
 /// ignored joints and about held positions outside the joint limits.
@@ -315,9 +332,9 @@ Eigen::VectorXd heldPositions(const TorquesRequest& request, const Model<double>
                               const urdf::LoadReport& report, const std::vector<int>& read, std::ostream& warnings) {
   const int n = model.dof();
   Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
-  if (request.holds.empty()) return q;
-  if (!request.joints) {
-    throw UsageError("torques", "--hold needs --joints: without it every joint is read from " + statesName(request.states_path));
+  if (!request.holds.empty() && !request.joints) {
+    throw UsageError("torques",
+                     "--hold needs --joints: without it every joint is read from " + statesName(request.states_path));
   }
   const std::map<std::string, int> numbers = jointNumbers(model);
   const auto isRead = [&read](int i) { return std::find(read.begin(), read.end(), i) != read.end(); };
@@ -350,13 +367,7 @@ Eigen::VectorXd heldPositions(const TorquesRequest& request, const Model<double>
     }
   }
   if (!unknown.empty()) throw notJoints("torques", "--hold", unknown, model, request.model.path);
-  for (int i = 1; i <= n; ++i) {
-    const auto range = positionRange(model, i);
-    if (held[i] && range && (q[i - 1] < range->first || q[i - 1] > range->second)) {
-      warn(warnings, "--hold: joint '" + model.jointName(i) + "' is held at " + text(q[i - 1]) +
-                         ", outside its limits " + rangeText(range->first, range->second, model.jointType(i)));
-    }
-  }
+  warnHeldOutsideLimits(model, read, q, held, warnings);
   return q;
 }
 
@@ -421,14 +432,14 @@ void printGroupStates(const std::string& srdf, const urdf::LoadReport& report, s
     out << ": none.\n";
     return;
   }
-  out << " (`geardyn torques --joints ... --hold NAME` holds the joints not in --joints\n"
-         "at one): the number of moving joints each sets, and the joints it names that are not\n"
-         "moving joints of the model (ignored).\n";
+  out << ":\nhow many moving joints each sets, and the joints it names that are not moving joints of\n"
+         "the model (ignored). `geardyn torques --joints ... --hold NAME` holds the joints not in\n"
+         "--joints at the values of one.\n";
   TextTable table({"name", "group", "sets", "ignores"});
   for (const urdf::GroupState& state : report.group_states) {
     std::string ignored;
     for (const std::string& joint : state.ignored) ignored += (ignored.empty() ? "" : ", ") + joint;
-    table.add({state.name, state.group.empty() ? "-" : state.group, std::to_string(state.values.size()) + " joints",
+    table.add({state.name, state.group.empty() ? "-" : state.group, std::to_string(state.values.size()) + (state.values.size() == 1 ? " joint" : " joints"),
                ignored.empty() ? "-" : ignored});
   }
   table.print(out);

@@ -10,17 +10,24 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -198,6 +205,61 @@ void expectTorques(const geardyn::Model<double>& model, RotorModel mode, const s
   }
 }
 
+/// The torques rnea gives on `model` in `mode` at (q, dq, ddq), as the tool writes them.
+Strings rneaText(const geardyn::Model<double>& model, RotorModel mode, const Eigen::VectorXd& q,
+                 const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq) {
+  geardyn::Data<double> data(model);
+  const Eigen::VectorXd& tau = geardyn::rnea(model, data, q, dq, ddq, mode);
+  Strings out;
+  for (int j = 0; j < model.dof(); ++j) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", tau[j]);
+    out.push_back(text);
+  }
+  return out;
+}
+
+/// `fields` joined with commas.
+std::string joined(const Strings& fields) {
+  std::string text;
+  for (std::size_t i = 0; i < fields.size(); ++i) text += (i ? "," : "") + fields[i];
+  return text;
+}
+
+/// The lines of `text`.
+Strings lines(const std::string& text) {
+  Strings out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+/// A two-joint arm without transmissions (j1 about z, then j2 about y), with limits on
+/// j1 only, a <dynamics> on j2, and `extra` inside <robot>.
+std::string twoJointArm(const std::string& extra = "") {
+  return R"(<?xml version="1.0"?>
+<robot name="arm">
+  <link name="base"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="l1"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="0.5" upper="1.5" velocity="2" effort="10"/>
+  </joint>
+  <link name="l1">
+    <inertial><origin xyz="0 0 0.2"/><mass value="2"/><inertia ixx="0.02" iyy="0.02" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="j2" type="continuous">
+    <parent link="l1"/><child link="l2"/>
+    <origin xyz="0 0 0.4"/>
+    <axis xyz="0 1 0"/>
+    <dynamics damping="0.7" friction="0.25"/>
+  </joint>
+  <link name="l2">
+    <inertial><origin xyz="0.3 0 0"/><mass value="1.5"/><inertia ixx="0.01" iyy="0.03" izz="0.03" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+)" + extra + "</robot>\n";
+}
+
 // ---- torques on the bundled models: equal to rnea --------------------------------
 
 class Bundled : public Cli, public ::testing::WithParamInterface<std::string> {};
@@ -269,6 +331,41 @@ TEST_P(Bundled, InfoListsTheModelAndIsReproducible) {
   EXPECT_EQ(run({"info", modelPath(GetParam())}).out, result.out);
 }
 
+TEST_P(Bundled, TemplatePipedIntoTorquesGivesTheZeroStateTorques) {
+  const std::string model_path = modelPath(GetParam());
+  const geardyn::Model<double> model = geardyn::urdf::loadFile(model_path);
+  const int n = model.dof();
+  const Outcome states = run({"template", model_path});
+  ASSERT_EQ(states.status, 0) << states.err;
+  EXPECT_EQ(states.err, "");
+  Strings header{"t"}, zeros{"0"};
+  for (const char* prefix : {"q:", "dq:", "ddq:"}) {
+    for (int i = 1; i <= n; ++i) {
+      header.push_back(prefix + model.jointName(i));
+      zeros.push_back("0");
+    }
+  }
+  EXPECT_EQ(states.out, joined(header) + "\n" + joined(zeros) + "\n");
+
+  // The first's standard output into the second's standard input.
+  const Outcome result = run({"torques", model_path, "-"}, file("template.csv", states.out));
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.err, "") << "the zero state is within the limits";
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  Strings tau_header{"t"};
+  for (int i = 1; i <= n; ++i) tau_header.push_back("tau:" + model.jointName(i));
+  EXPECT_EQ(result.out, joined(tau_header) + "\n0," + joined(rneaText(model, RotorModel::Complete, zero, zero, zero)) +
+                            "\n");
+
+  // And through a real pipe.
+  const fs::path piped = dir_ / "piped";
+  const std::string command = shellQuoted(GEARDYN_CLI) + " template " + shellQuoted(model_path) + " | " +
+                              shellQuoted(GEARDYN_CLI) + " torques " + shellQuoted(model_path) + " - >" +
+                              shellQuoted(piped.string());
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  EXPECT_EQ(readFile(piped), result.out);
+}
+
 INSTANTIATE_TEST_SUITE_P(Cli, Bundled, ::testing::Values("elbow", "puma560"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
@@ -321,6 +418,552 @@ TEST_F(Cli, HeaderOnlyGivesHeaderOnly) {
   const Outcome only = run({"torques", modelPath("elbow"), file("only.csv", states.substr(0, states.find('\n') + 1))});
   ASSERT_EQ(only.status, 0) << only.err;
   EXPECT_EQ(only.out, "t,tau:shoulder_yaw,tau:shoulder_pitch,tau:elbow\n");
+}
+
+// ---- template, --joints and --hold -------------------------------------------------
+
+TEST_F(Cli, TemplateJointsGivesThoseColumnsInModelOrder) {
+  const Outcome result = run({"template", "--joints", "elbow,shoulder_yaw", modelPath("elbow")});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.out, "t,q:shoulder_yaw,q:elbow,dq:shoulder_yaw,dq:elbow,ddq:shoulder_yaw,ddq:elbow\n0,0,0,0,0,0,0\n");
+}
+
+TEST_F(Cli, TemplateKeepsQWithinTheLimits) {
+  // j1's limits are [0.5, 1.5]: its q is 0.5, the nearest to 0; j2 is continuous.
+  const std::string model = file("arm.urdf", twoJointArm());
+  const Outcome result = run({"template", model});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.out, "t,q:j1,q:j2,dq:j1,dq:j2,ddq:j1,ddq:j2\n0,0.5,0,0,0,0,0\n");
+  const Outcome torques = run({"torques", model, "-"}, file("template.csv", result.out));
+  ASSERT_EQ(torques.status, 0) << torques.err;
+  EXPECT_EQ(torques.err, "") << "no limits warning";
+}
+
+/// Elbow states with only the elbow's columns (and t), and the values they hold.
+struct ElbowOnly {
+  std::string text;
+  std::vector<Eigen::Vector3d> rows;  // q, dq, ddq of the elbow
+};
+
+ElbowOnly elbowOnlyStates() {
+  ElbowOnly states{"t,ddq:elbow,q:elbow,dq:elbow,q:shoulder_yaw\n", {}};  // q:shoulder_yaw is held: ignored
+  for (int r = 0; r < 3; ++r) {
+    const Eigen::Vector3d row(0.25 * r - 0.5, 0.5 * r - 1.0, 2.0 - r);
+    states.rows.push_back(row);
+    states.text += std::to_string(r) + "," + std::to_string(row[2]) + "," + std::to_string(row[0]) + "," +
+                   std::to_string(row[1]) + ",99\n";
+  }
+  return states;
+}
+
+/// Checks that `output` holds, for each row of `states`, rnea on the elbow at the held
+/// positions `held` (shoulder_yaw, shoulder_pitch) and the row's elbow values.
+void expectHeldTorques(const ElbowOnly& states, const Eigen::Vector2d& held, const std::string& output) {
+  const geardyn::Model<double> model = geardyn::urdf::loadFile(modelPath("elbow"));
+  Strings expected{"t,tau:shoulder_yaw,tau:shoulder_pitch,tau:elbow"};
+  for (std::size_t r = 0; r < states.rows.size(); ++r) {
+    const Eigen::Vector3d& row = states.rows[r];
+    const Eigen::Vector3d q(held[0], held[1], row[0]), dq(0, 0, row[1]), ddq(0, 0, row[2]);
+    expected.push_back(std::to_string(r) + "," + joined(rneaText(model, RotorModel::Complete, q, dq, ddq)));
+  }
+  EXPECT_EQ(lines(output), expected);
+}
+
+TEST_F(Cli, JointsHoldsTheOthersAtZeroOrAtHold) {
+  const ElbowOnly states = elbowOnlyStates();
+  const std::string path = file("elbow_only.csv", states.text);
+  const std::string model = modelPath("elbow");
+
+  const Outcome at_zero = run({"torques", "--joints", "elbow", model, path});
+  ASSERT_EQ(at_zero.status, 0) << at_zero.err;
+  EXPECT_EQ(at_zero.err, "");
+  expectHeldTorques(states, Eigen::Vector2d(0, 0), at_zero.out);
+
+  const Outcome held = run({"torques", "--joints", "elbow", "--hold", "shoulder_yaw=0.3,shoulder_pitch=-0.2", model, path});
+  ASSERT_EQ(held.status, 0) << held.err;
+  expectHeldTorques(states, Eigen::Vector2d(0.3, -0.2), held.out);
+
+  // Repeated, the later one overrides.
+  const Outcome later = run({"torques", "--hold", "shoulder_yaw=1", "--joints", "elbow", "--hold", "shoulder_pitch=-0.2",
+                             "--hold", "shoulder_yaw=0.3", model, path});
+  ASSERT_EQ(later.status, 0) << later.err;
+  EXPECT_EQ(later.out, held.out);
+
+  // template --joints gives the file this needs.
+  const Outcome header = run({"template", "--joints", "elbow", model});
+  ASSERT_EQ(header.status, 0) << header.err;
+  const Outcome from_template = run({"torques", "--joints", "elbow", "--hold", "shoulder_pitch=0.5", model, "-"},
+                                    file("template.csv", header.out));
+  ASSERT_EQ(from_template.status, 0) << from_template.err;
+  const geardyn::Model<double> loaded = geardyn::urdf::loadFile(model);
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  EXPECT_EQ(lines(from_template.out).at(1),
+            "0," + joined(rneaText(loaded, RotorModel::Complete, Eigen::Vector3d(0, 0.5, 0), zero, zero)));
+
+  // Only the columns of --joints are needed.
+  expectFailure({"torques", "--joints", "elbow,shoulder_pitch", model, path}, 1,
+                "geardyn: " + path + ": no column 'q:shoulder_pitch'");
+}
+
+TEST_F(Cli, HeldJointOutsideItsLimitsIsAWarning) {
+  const ElbowOnly states = elbowOnlyStates();
+  const Outcome result = run({"torques", "--joints", "elbow", "--hold", "shoulder_pitch=-1", modelPath("elbow"),
+                              file("elbow_only.csv", states.text)});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.err,
+            "geardyn: warning: --hold: joint 'shoulder_pitch' is held at -1, outside its limits [-0.785398, 3.92699] rad\n");
+  expectHeldTorques(states, Eigen::Vector2d(0, -1), result.out);
+}
+
+TEST_F(Cli, JointsAndHoldErrorsExitTwo) {
+  const std::string model = modelPath("elbow"), states = trajectoryPath("elbow");
+  const std::string srdf = file("elbow.srdf", "<robot name=\"elbow\"><group_state name=\"home\" group=\"arm\">"
+                                              "<joint name=\"elbow\" value=\"0.1\"/></group_state></robot>\n");
+  const std::string joints = " (its moving joints: 'shoulder_yaw', 'shoulder_pitch', 'elbow')";
+  expectFailure({"torques", "--joints", "elbow,wrist,hand", model, states}, 2,
+                "geardyn: torques: --joints: 'wrist', 'hand' are not moving joints of " + model + joints +
+                    "\nTry 'geardyn torques --help'.");
+  expectFailure({"template", "--joints", "wrist", model}, 2,
+                "geardyn: template: --joints: 'wrist' is not a moving joint of " + model + joints +
+                    "\nTry 'geardyn template --help'.");
+  expectFailure({"torques", "--joints", "elbow,,shoulder_yaw", model, states}, 2,
+                "torques: --joints: an empty joint name in 'elbow,,shoulder_yaw'");
+  expectFailure({"torques", "--joints", "elbow,elbow", model, states}, 2, "torques: --joints: 'elbow' is given twice");
+  expectFailure({"torques", model, states, "--joints"}, 2, "torques: --joints needs a value: joint names A,B,...");
+  expectFailure({"torques", "--hold", "shoulder_yaw=1", model, states}, 2,
+                "torques: --hold needs --joints: without it every joint is read from " + states);
+  expectFailure({"torques", "--joints", "elbow", "--hold", "elbow=1", model, states}, 2,
+                "torques: --hold: joint 'elbow' is also in --joints (its values come from " + states + ")");
+  expectFailure({"torques", "--joints", "elbow", "--hold", "wrist=1,shoulder_yaw=2,hand=0", model, states}, 2,
+                "torques: --hold: 'wrist', 'hand' are not moving joints of " + model + joints);
+  expectFailure({"torques", "--joints", "elbow", "--hold", "shoulder_yaw=abc", model, states}, 2,
+                "torques: --hold shoulder_yaw=abc: 'abc' is not a number");
+  expectFailure({"torques", "--joints", "elbow", "--hold", "=1", model, states}, 2,
+                "torques: --hold: '=1' has no joint name before '='");
+  expectFailure({"torques", "--joints", "elbow", "--hold", "shoulder_yaw=1,", model, states}, 2,
+                "torques: --hold: an empty item in 'shoulder_yaw=1,'");
+  expectFailure({"torques", "--joints", "elbow", "--hold", "home", model, states}, 2,
+                "torques: --hold home: a group state (a name without '=') needs --srdf FILE");
+  expectFailure({"torques", "--srdf", srdf, "--joints", "elbow", "--hold", "away", model, states}, 2,
+                "torques: --hold: " + srdf + " has no group state 'away' (its group states: 'home')");
+  expectFailure({"template", "--hold", "home", model}, 2, "template: unknown option '--hold'");
+  expectFailure({"template", model, model}, 2, "template: expected one argument, MODEL.urdf");
+  expectFailure({"template"}, 2, "template: expected one argument, MODEL.urdf");
+}
+
+// ---- SRDF: rotor parameters and group states ---------------------------------------
+
+/// An SRDF for the elbow: rotor data for `joint` (I_m `inertia`, gear ratio `ratio`), a
+/// group state 'home' that also names a floating root joint, and a state 'bent'.
+std::string srdfWithRotor(const std::string& joint, double inertia, double ratio) {
+  return "<?xml version=\"1.0\"?>\n<robot name=\"elbow\">\n"
+         "  <group_state name=\"home\" group=\"arm\">\n"
+         "    <joint name=\"root_joint\" value=\"0 0 0 0 0 0 1\"/>\n"
+         "    <joint name=\"shoulder_yaw\" value=\"0.4\"/>\n"
+         "    <joint name=\"shoulder_pitch\" value=\"0.7\"/>\n"
+         "    <joint name=\"elbow\" value=\"1.1\"/>\n"
+         "  </group_state>\n"
+         "  <group_state name=\"bent\" group=\"arm\">\n"
+         "    <joint name=\"shoulder_pitch\" value=\"1.2\"/>\n"
+         "  </group_state>\n"
+         "  <rotor_params>\n"
+         "    <joint name=\"" + joint + "\" mass=\"" + std::to_string(inertia) + "\" gear_ratio=\"" +
+         std::to_string(ratio) + "\"/>\n"
+         "  </rotor_params>\n</robot>\n";
+}
+
+TEST_F(Cli, SrdfRotorParamsAddKr2ImOnTheJoint) {
+  // j2 of the arm has no transmission: the SRDF gives it I_m = 0.002, k_r = 50, which the
+  // approximate model adds as k_r^2 I_m = 5 to the diagonal of B: tau_j2 grows by 5 ddq_j2.
+  const std::string model = file("arm.urdf", twoJointArm());
+  const std::string srdf = file("arm.srdf", "<robot name=\"arm\"><rotor_params>"
+                                            "<joint name=\"j2\" mass=\"0.002\" gear_ratio=\"50\"/>"
+                                            "</rotor_params></robot>\n");
+  const std::string states = file("arm.csv", "q:j1,q:j2,dq:j1,dq:j2,ddq:j1,ddq:j2\n"
+                                             "0.5,0.3,0.2,-1,1.5,-2\n1,-0.4,1,0.5,-3,4\n");
+  const Outcome without = run({"torques", "--model", "approximate", model, states});
+  const Outcome with = run({"torques", "--model", "approximate", "--srdf", srdf, model, states});
+  ASSERT_EQ(without.status, 0) << without.err;
+  ASSERT_EQ(with.status, 0) << with.err;
+  EXPECT_EQ(with.err, "");
+  const std::vector<Strings> a = splitCsv(without.out), b = splitCsv(with.out);
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 3u);
+  const double ddq_j2[] = {-2, 4};
+  for (std::size_t r = 1; r < 3; ++r) {
+    EXPECT_EQ(b[r][0], a[r][0]) << "row " << r << ": j1 does not change";
+    EXPECT_NEAR(toDouble(b[r][1]) - toDouble(a[r][1]), 2500 * 0.002 * ddq_j2[r - 1], 1e-12) << "row " << r;
+  }
+  // And the tool's torques are the library's on the model loaded with the SRDF.
+  geardyn::urdf::LoadOptions options;
+  options.srdf = srdf;
+  expectTorques(geardyn::urdf::loadFile(model, options), RotorModel::Approximate, states, with.out);
+}
+
+TEST_F(Cli, SrdfOnTheBundledElbowEqualsTheLibrary) {
+  const std::string srdf = file("elbow.srdf", srdfWithRotor("elbow", 0.0003, -60));
+  geardyn::urdf::LoadOptions options;
+  options.srdf = srdf;
+  geardyn::urdf::LoadReport report;
+  const geardyn::Model<double> model = geardyn::urdf::loadFile(modelPath("elbow"), options, &report);
+  const Outcome result = run({"torques", "--srdf", srdf, modelPath("elbow"), trajectoryPath("elbow")});
+  ASSERT_EQ(result.status, 0) << result.err;
+  std::string warnings;
+  for (const auto& warning : report.warnings) warnings += "geardyn: warning: " + warning.text() + "\n";
+  EXPECT_NE(warnings, "") << "the SRDF replaces the URDF's rotor data: a warning";
+  EXPECT_EQ(result.err, warnings);
+  expectTorques(model, RotorModel::Complete, trajectoryPath("elbow"), result.out);
+  EXPECT_NE(result.out, run({"torques", modelPath("elbow"), trajectoryPath("elbow")}).out);
+}
+
+TEST_F(Cli, HoldAGroupState) {
+  const std::string srdf = file("elbow.srdf", srdfWithRotor("elbow", 0.0002, -53.71));
+  const ElbowOnly states = elbowOnlyStates();
+  const std::string path = file("elbow_only.csv", states.text);
+  const std::string model = modelPath("elbow");
+  const std::string ignored =
+      "geardyn: warning: " + srdf + ": group state 'home' names joints that are not moving joints of " + model +
+      ", ignored: 'root_joint'\n";
+
+  // home's elbow value is not used: the column gives it.
+  const Outcome home = run({"torques", "--srdf", srdf, "--joints", "elbow", "--hold", "home", model, path});
+  ASSERT_EQ(home.status, 0) << home.err;
+  EXPECT_EQ(home.err, ignored);
+  expectHeldTorques(states, Eigen::Vector2d(0.4, 0.7), home.out);
+
+  // A later joint=value overrides the state, a later state the earlier one.
+  const Outcome overridden = run({"torques", "--srdf", srdf, "--joints", "elbow", "--hold", "home,shoulder_pitch=-0.3",
+                                  model, path});
+  ASSERT_EQ(overridden.status, 0) << overridden.err;
+  expectHeldTorques(states, Eigen::Vector2d(0.4, -0.3), overridden.out);
+  const Outcome bent = run({"torques", "--srdf", srdf, "--joints", "elbow", "--hold", "home", "--hold", "bent", model, path});
+  ASSERT_EQ(bent.status, 0) << bent.err;
+  expectHeldTorques(states, Eigen::Vector2d(0.4, 1.2), bent.out);
+}
+
+// ---- warnings, --strict, several errors ----------------------------------------------
+
+TEST_F(Cli, LoaderWarningsOnStderrStrictMakesThemErrors) {
+  // A mimic joint: loaded as an independent joint, with a warning on the <mimic> line.
+  const std::string model =
+      file("mimic.urdf", twoJointArm(R"(  <joint name="j3" type="revolute">
+    <parent link="l2"/><child link="l3"/>
+    <axis xyz="0 1 0"/><limit lower="-1" upper="1" velocity="1" effort="1"/>
+    <mimic joint="j2"/>
+  </joint>
+  <link name="l3"/>
+)"));
+  const std::string warning = model + ":24: joint 'j3' mimics joint 'j2'";
+  for (const Strings& args : {Strings{"info", model}, Strings{"template", model}}) {
+    const Outcome result = run(args);
+    EXPECT_EQ(result.status, 0) << args[0] << ": " << result.err;
+    EXPECT_EQ(result.err.rfind("geardyn: warning: " + warning, 0), 0u) << args[0] << ": " << result.err;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_NE(result.out, "");
+  }
+  const Outcome torques = run({"torques", model, "-"}, file("zero.csv", run({"template", model}).out));
+  EXPECT_EQ(torques.status, 0) << torques.err;
+  EXPECT_EQ(torques.err.rfind("geardyn: warning: " + warning, 0), 0u) << torques.err;
+
+  expectFailure({"info", "--strict", model}, 1, "geardyn: " + warning);
+  expectFailure({"template", model, "--strict"}, 1, "(an error with strict loading)");
+  expectFailure({"torques", "--strict", model, trajectoryPath("elbow")}, 1, "geardyn: " + warning);
+}
+
+TEST_F(Cli, EachOfSeveralErrorsOnALineOfItsOwn) {
+  const std::string model = file("two.urdf", R"(<?xml version="1.0"?>
+<robot name="r">
+  <link name="a"/>
+  <joint name="j" type="revolute">
+    <parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="x" upper="1" velocity="1" effort="1"/>
+  </joint>
+  <link name="b"><inertial><mass value="-1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>
+</robot>
+)");
+  const Outcome result = run({"info", model});
+  EXPECT_EQ(result.status, 1);
+  EXPECT_EQ(result.out, "");
+  const Strings got = lines(result.err);
+  ASSERT_GE(got.size(), 2u) << result.err;
+  for (const std::string& line : got) EXPECT_EQ(line.rfind("geardyn: " + model + ":", 0), 0u) << line;
+  EXPECT_NE(result.err.find(model + ":6:"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find(model + ":8:"), std::string::npos) << result.err;
+}
+
+TEST_F(Cli, SrdfProblems) {
+  const std::string missing = (dir_ / "missing.srdf").string();
+  expectFailure({"info", "--srdf", missing, modelPath("elbow")}, 1, "geardyn: " + missing + ": cannot open");
+  const std::string bad = file("bad.srdf", "<robot><rotor_params><joint name=\"elbow\" gear_ratio=\"2\"/>"
+                                           "</rotor_params></robot>\n");
+  expectFailure({"torques", "--srdf", bad, modelPath("elbow"), trajectoryPath("elbow")}, 1,
+                "geardyn: " + bad + ":1: <rotor_params> joint 'elbow' has no mass attribute");
+  expectFailure({"info", modelPath("elbow"), "--srdf"}, 2, "info: --srdf needs a value: FILE");
+  expectFailure({"info", "--srdf", "", modelPath("elbow")}, 2, "info: --srdf: the file name is empty");
+}
+
+// ---- joint limits ----------------------------------------------------------------------
+
+TEST_F(Cli, RowsOutsideTheLimitsOneWarningAtTheEnd) {
+  const std::string model = modelPath("elbow");
+  const std::string header = joined(kElbowColumns) + "\n";
+  const std::string inside = "0,0.1,0.2,0.3,1,2,3,-1,-2,-3\n";
+  // Line 3: elbow's q beyond 2.61799; line 4: shoulder_yaw's dq beyond 3; line 6: both.
+  const std::string states = file("limits.csv", header + inside + "1,0.1,0.2,2.7,1,2,3,-1,-2,-3\n" +
+                                                    "2,0.1,0.2,0.3,-3.5,2,3,-1,-2,-3\n" + inside +
+                                                    "4,0.1,-0.9,0.3,1,2,-4,-1,-2,-3\n");
+  const Outcome result = run({"torques", model, states});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.err, "geardyn: warning: " + states +
+                            ": 3 of 5 rows are outside the joint limits (the torques are computed all the same); the "
+                            "first: line 3, joint 'elbow', q = 2.7 outside [-2.61799, 2.61799] rad\n");
+  expectTorques(geardyn::urdf::loadFile(model), RotorModel::Complete, states, result.out);
+
+  const Outcome velocity = run({"torques", model, "-"}, file("velocity.csv", header + "2,0.1,0.2,0.3,-3.5,2,3,-1,-2,-3\n"));
+  ASSERT_EQ(velocity.status, 0) << velocity.err;
+  EXPECT_EQ(velocity.err, "geardyn: warning: <stdin>: 1 of 1 row is outside the joint limits (the torques are computed "
+                          "all the same); the first: line 2, joint 'shoulder_yaw', dq = -3.5 beyond +-3 rad/s\n");
+
+  // --joints: the rows are checked on the joints read, a held joint once at the start (j1
+  // held at 0 is outside [0.5, 1.5]); j2 is continuous: no position limit, no velocity limit.
+  const std::string arm = file("arm.urdf", twoJointArm());
+  const std::string j2 = file("j2.csv", "q:j2,dq:j2,ddq:j2\n100,-50,1\n-100,50,1\n");
+  const Outcome held = run({"torques", "--joints", "j2", arm, j2});
+  ASSERT_EQ(held.status, 0) << held.err;
+  EXPECT_EQ(held.err, "geardyn: warning: --joints: joint 'j1', not in --joints, is held at 0, outside its limits "
+                      "[0.5, 1.5] rad (--hold j1=VALUE holds it elsewhere)\n");
+  const Outcome at_limit = run({"torques", "--joints", "j2", "--hold", "j1=1.5", arm, j2});
+  ASSERT_EQ(at_limit.status, 0) << at_limit.err;
+  EXPECT_EQ(at_limit.err, "");
+}
+
+// ---- info: <dynamics> and group states -------------------------------------------------
+
+TEST_F(Cli, InfoListsDynamicsAndSaysTheyAreNotInTau) {
+  const Outcome result = run({"info", file("arm.urdf", twoJointArm())});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.err, "");
+  EXPECT_NE(result.out.find("Joint friction (<dynamics> of the URDF)"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("They are not part of tau"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("add them yourself if you need them"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("  #  joint  damping  friction\n  2  j2     0.7      0.25\n"), std::string::npos)
+      << result.out;
+  EXPECT_EQ(run({"info", modelPath("elbow")}).out.find("Joint friction"), std::string::npos)
+      << "no section without <dynamics>";
+}
+
+TEST_F(Cli, InfoListsTheGroupStatesOfTheSrdf) {
+  const std::string srdf = file("elbow.srdf", srdfWithRotor("elbow", 0.0002, -53.71));
+  const Outcome result = run({"info", "--srdf", srdf, modelPath("elbow")});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.out.find("Group states of " + srdf + ":\nhow many moving joints each sets"), std::string::npos)
+      << result.out;
+  EXPECT_NE(result.out.find("`geardyn torques --joints ... --hold NAME` holds the joints"), std::string::npos)
+      << result.out;
+  EXPECT_NE(result.out.find("  name  group  sets      ignores\n"
+                            "  home  arm    3 joints  root_joint\n"
+                            "  bent  arm    1 joint   -\n"),
+            std::string::npos)
+      << result.out;
+  const std::string empty = file("empty.srdf", "<robot name=\"elbow\"/>\n");
+  EXPECT_NE(run({"info", "--srdf", empty, modelPath("elbow")}).out.find("Group states of " + empty + ": none.\n"),
+            std::string::npos);
+  EXPECT_EQ(run({"info", modelPath("elbow")}).out.find("Group states"), std::string::npos);
+}
+
+// ---- streaming: memory independent of the number of rows ------------------------------
+
+// Under AddressSanitizer (./run sanitize) the tool is several times slower: fewer rows
+// there, still a hundred times as many as the small run. GEARDYN_CLI_STREAM_ROWS, if set,
+// gives the number of rows of the large run.
+#if defined(__SANITIZE_ADDRESS__)
+#define GEARDYN_CLI_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GEARDYN_CLI_TEST_ASAN 1
+#endif
+#endif
+#ifdef GEARDYN_CLI_TEST_ASAN
+constexpr long kStreamRows = 200'000;
+#else
+constexpr long kStreamRows = 1'000'000;
+#endif
+
+long streamRows() {
+  const char* rows = std::getenv("GEARDYN_CLI_STREAM_ROWS");
+  return rows ? std::atol(rows) : kStreamRows;
+}
+
+/// What a run of the tool through pipes gave: its exit status, peak resident memory,
+/// the output's line count and the first output line that was not the expected one.
+struct Streamed {
+  int status = -1;
+  long max_rss_kb = 0;
+  long lines = 0;
+  std::string mismatch;
+  double seconds = 0;
+};
+
+/// Writes all of `text` to `fd`; false if the reader has gone (EPIPE).
+bool writeAll(int fd, const std::string& text) {
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t written = ::write(fd, text.data() + done, text.size() - done);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) return false;
+    done += static_cast<std::size_t>(written);
+  }
+  return true;
+}
+
+/// Runs `geardyn args...` (a fork and exec of its own, not a shell, so that the peak
+/// memory wait4 reports is the tool's) with `header` and then `rows` rows written into
+/// its standard input through a pipe as it reads them, row r being
+/// "<r>," + bodies[r % bodies.size()]. Its standard output is read as it comes (nothing
+/// kept but the current line): output line r + 1 must be "<r>," + expected[r % size].
+/// Its standard error goes to `err_path`.
+Streamed stream(const Strings& args, const std::string& header, const Strings& bodies, const Strings& expected,
+                long rows, const std::string& err_path) {
+  Streamed result;
+  // A tool that stops reading early must fail the test, not kill it: EPIPE, not SIGPIPE.
+  struct IgnoreSigpipe {
+    IgnoreSigpipe() : previous(std::signal(SIGPIPE, SIG_IGN)) {}
+    ~IgnoreSigpipe() { std::signal(SIGPIPE, previous); }
+    void (*previous)(int);
+  } ignore_sigpipe;
+  int in[2], out[2];
+  if (::pipe(in) != 0 || ::pipe(out) != 0) {
+    ADD_FAILURE() << "pipe: " << std::strerror(errno);
+    return result;
+  }
+  std::vector<std::string> argv_text{GEARDYN_CLI};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& arg : argv_text) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (err < 0 || ::dup2(in[0], 0) < 0 || ::dup2(out[1], 1) < 0 || ::dup2(err, 2) < 0) ::_exit(127);
+    for (const int fd : {in[0], in[1], out[0], out[1], err}) ::close(fd);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(in[0]);
+  ::close(out[1]);
+  if (pid < 0) {
+    ADD_FAILURE() << "fork: " << std::strerror(errno);
+    ::close(in[1]);
+    ::close(out[0]);
+    return result;
+  }
+
+  std::thread reader([&] {
+    std::string line, buffer(1 << 16, '\0');
+    for (ssize_t got; (got = ::read(out[0], buffer.data(), buffer.size())) != 0;) {
+      if (got < 0) {
+        if (errno == EINTR) continue;
+        break;
+      }
+      for (ssize_t k = 0; k < got; ++k) {
+        if (buffer[k] != '\n') {
+          line += buffer[k];
+          continue;
+        }
+        if (result.lines > 0 && result.mismatch.empty()) {
+          // No allocation per line: under ASan freed memory is quarantined, and this
+          // process's pages count in the peak of the next child it forks.
+          const long r = result.lines - 1;
+          char number[32];
+          const auto length = static_cast<std::size_t>(std::snprintf(number, sizeof number, "%ld,", r));
+          const std::string& body = expected[static_cast<std::size_t>(r) % expected.size()];
+          if (line.size() != length + body.size() || line.compare(0, length, number) != 0 ||
+              line.compare(length, std::string::npos, body) != 0) {
+            result.mismatch = "output line " + std::to_string(r + 2) + ": '" + line + "', expected '" + number + body + "'";
+          }
+        }
+        ++result.lines;
+        line.clear();
+      }
+    }
+    ::close(out[0]);
+  });
+
+  std::string chunk = header;
+  bool open = true;
+  for (long r = 0; r < rows && open; ++r) {
+    chunk += std::to_string(r);
+    chunk += ',';
+    chunk += bodies[static_cast<std::size_t>(r) % bodies.size()];
+    chunk += '\n';
+    if (chunk.size() > (1 << 16)) {
+      open = writeAll(in[1], chunk);
+      chunk.clear();
+    }
+  }
+  if (open) writeAll(in[1], chunk);
+  ::close(in[1]);
+  reader.join();
+
+  int status = 0;
+  struct rusage usage {};
+  if (::wait4(pid, &status, 0, &usage) != pid) ADD_FAILURE() << "wait4: " << std::strerror(errno);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.max_rss_kb = usage.ru_maxrss;  // kB on Linux
+  return result;
+}
+
+TEST_F(Cli, TorquesStreamsMemoryIndependentOfTheRowCount) {
+  // Rows cycle through 97 states within the elbow's limits, each written with 17 digits;
+  // their torques are computed here by rnea on the same doubles, read back from the text.
+  const std::string model_path = modelPath("elbow");
+  const geardyn::Model<double> model = geardyn::urdf::loadFile(model_path);
+  Strings bodies, expected;
+  for (int k = 0; k < 97; ++k) {
+    Eigen::VectorXd q(3), dq(3), ddq(3);
+    q << 0.02 * k - 1, 0.03 * k - 0.5, -0.025 * k + 1.2;
+    dq << 0.05 * k - 2.4, 2 - 0.04 * k, 0.01 * k;
+    ddq << 0.1 * k - 5, -0.07 * k + 3, 0.2 * k - 9;
+    Strings cells;
+    for (Eigen::VectorXd* v : {&q, &dq, &ddq}) {
+      for (int j = 0; j < 3; ++j) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.17g", (*v)[j]);
+        cells.push_back(text);
+        (*v)[j] = toDouble(text);
+      }
+    }
+    bodies.push_back(joined(cells));
+    expected.push_back(joined(rneaText(model, RotorModel::Complete, q, dq, ddq)));
+  }
+  const std::string header = joined(kElbowColumns) + "\n";
+  const std::string err = (dir_ / "stderr").string();
+  const Strings args{"torques", model_path, "-"};
+
+  // A run that keeps nothing first, for the floor of what a child of this process can
+  // measure (its peak includes this process's pages at the fork).
+  const Streamed floor = stream({"--version"}, "", {""}, {""}, 0, err);
+  const long small_rows = 10'000, large_rows = streamRows();
+  const Streamed small = stream(args, header, bodies, expected, small_rows, err);
+  EXPECT_EQ(small.status, 0) << readFile(err);
+  EXPECT_EQ(small.lines, small_rows + 1);
+  EXPECT_EQ(small.mismatch, "");
+  const Streamed large = stream(args, header, bodies, expected, large_rows, err);
+  EXPECT_EQ(large.status, 0) << readFile(err);
+  EXPECT_EQ(readFile(err), "") << "every row within the limits";
+  EXPECT_EQ(large.lines, large_rows + 1) << "the header and one line per row";
+  EXPECT_EQ(large.mismatch, "");
+
+  std::printf("[ memory   ] peak RSS of `geardyn torques` (wait4): %ld rows %ld kB (%.2f s), %ld rows %ld kB (%.2f s); "
+              "`geardyn --version` %ld kB\n",
+              small_rows, small.max_rss_kb, small.seconds, large_rows, large.max_rss_kb, large.seconds,
+              floor.max_rss_kb);
+  RecordProperty("small_rows_max_rss_kb", std::to_string(small.max_rss_kb));
+  RecordProperty("large_rows_max_rss_kb", std::to_string(large.max_rss_kb));
+  EXPECT_LE(large.max_rss_kb, std::max(small.max_rss_kb * 3 / 2, small.max_rss_kb + 4096))
+      << large_rows << " rows took " << large.max_rss_kb << " kB, " << small_rows << " rows " << small.max_rss_kb
+      << " kB: the memory grows with the number of rows";
 }
 
 // ---- errors: message on stderr, non-zero status, nothing on stdout -----------------
