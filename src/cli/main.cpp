@@ -46,8 +46,9 @@ Options:
   -h, --help  show this help; `geardyn <command> --help` shows the command's
   --version   show the version
 
-The loader's warnings (ignored transmissions, mimic joints, unknown tags ...) go to
-standard error, one line each, "geardyn: warning: FILE:LINE: ...".
+Warnings (the loader's: ignored transmissions, mimic joints, unknown tags ...; and
+torques': rows outside the joint limits) go to standard error, one line each, as
+"geardyn: warning: ...", and the command goes on.
 Exit status: 0 on success, 1 for bad input (model, states), 2 for a bad command line.
 )";
 

@@ -979,13 +979,26 @@ TEST_F(Cli, HelpOfEachCommand) {
   const std::vector<std::pair<Strings, std::string>> cases{
       {{"--help"}, "Usage: geardyn <command>"},          {{"-h"}, "Usage: geardyn <command>"},
       {{"info", "--help"}, "Usage: geardyn info"},       {{"info", "x.urdf", "-h"}, "Usage: geardyn info"},
-      {{"torques", "--help"}, "Usage: geardyn torques"}, {{"torques", "--model", "rigid", "-h"}, "Usage: geardyn torques"}};
+      {{"torques", "--help"}, "Usage: geardyn torques"}, {{"torques", "--model", "rigid", "-h"}, "Usage: geardyn torques"},
+      {{"template", "--help"}, "Usage: geardyn template"}, {{"template", "--joints", "a", "-h"}, "Usage: geardyn template"}};
   for (const auto& [args, usage] : cases) {
     const Outcome result = run(args);
     EXPECT_EQ(result.status, 0) << args[0];
     EXPECT_EQ(result.out.rfind(usage, 0), 0u) << result.out;
     EXPECT_EQ(result.err, "");
   }
+  const auto help = [this](const Strings& args) { return run(args).out; };
+  for (const char* option : {"--srdf FILE", "--strict", "template MODEL.urdf"}) {
+    EXPECT_NE(help({"--help"}).find(option), std::string::npos) << option;
+  }
+  for (const char* option : {"--srdf FILE", "--strict"}) {
+    EXPECT_NE(help({"info", "--help"}).find(option), std::string::npos) << option;
+  }
+  for (const char* option : {"--joints A,B,...", "--hold JOINT=VALUE", "--hold STATE", "--srdf FILE", "--strict",
+                             "after the output of\nthe rows before it"}) {
+    EXPECT_NE(help({"torques", "--help"}).find(option), std::string::npos) << option;
+  }
+  EXPECT_NE(help({"template", "--help"}).find("--joints A,B,..."), std::string::npos);
   const Outcome version = run({"--version"});
   EXPECT_EQ(version.status, 0);
   EXPECT_EQ(version.out, std::string("geardyn ") + geardyn::version_string + "\n");
