@@ -1,5 +1,9 @@
 // The URDF loader: a document and the same robot built in C++ agree; every tag form and
 // default; fixed-joint merging; joint order, limits, frames; every error, by its message.
+#include "reference/lagrange.hpp"
+#include "reference/random_robot.hpp"
+#include "support/relative_error.hpp"
+
 #include <geardyn/geardyn.hpp>
 #include <geardyn/urdf.hpp>
 #include <gtest/gtest.h>
@@ -7,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <random>
@@ -358,6 +363,155 @@ TEST(Urdf, FileAndStringAgree) {
   const auto from_string = geardyn::urdf::loadString(kTree);
   EXPECT_EQ(from_file.dof(), from_string.dof());
   EXPECT_EQ(from_file.augmentedLink(2).inertia_origin, from_string.augmentedLink(2).inertia_origin);
+}
+
+// ---- Random robots written as URDF ---------------------------------------------
+
+// A RefRobot as a URDF document: each joint's placement as <origin xyz rpy>; for half the
+// links the inertial sits on a child link fixed at a random pose (lumping), with a random
+// <inertial><origin rpy>; each rotor in a <transmission> with <geardyn:rotor> on its mount
+// link or on that link's fixed child, the gear ratio as <mechanicalReduction> or
+// <drake:gear_ratio>.
+class RandomUrdf {
+ public:
+  RandomUrdf(const geardyn_test::RefRobot& robot, std::mt19937& rng) : robot_(robot), rng_(rng) {}
+
+  std::string write() {
+    const int n = static_cast<int>(robot_.joints.size());
+    parts_.assign(static_cast<std::size_t>(n) + 1, Placement<double>());
+    split_.assign(static_cast<std::size_t>(n) + 1, false);
+    out_ << std::setprecision(17)
+         << "<robot name=\"random\" xmlns:drake=\"http://drake.mit.edu\" xmlns:geardyn=\"g\">\n<link name=\"link0\"/>\n";
+    for (int i = 0; i <= n; ++i) fixedPart(i);
+    for (int i = 1; i <= n; ++i) joint(i);
+    for (int i = 1; i <= n; ++i) transmission(i);
+    out_ << "</robot>\n";
+    return out_.str();
+  }
+
+ private:
+  static std::string triple(const Vector3d& v) {
+    std::ostringstream text;
+    text << std::setprecision(17) << v.x() << " " << v.y() << " " << v.z();
+    return text.str();
+  }
+  // URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
+  static std::string origin(const Placement<double>& placement) {
+    const Vector3d ypr = placement.rotation.eulerAngles(2, 1, 0);
+    return "<origin xyz=\"" + triple(placement.translation) + "\" rpy=\"" + triple(Vector3d(ypr[2], ypr[1], ypr[0])) +
+           "\"/>";
+  }
+  Placement<double> randomPlacement() {
+    Placement<double> placement;
+    placement.rotation = geardyn_test::detail::randomRotation(rng_);
+    placement.translation = geardyn_test::detail::randomOffset(rng_, 0.0, 0.3);
+    return placement;
+  }
+  static std::string name(int link) { return "link" + std::to_string(link); }
+
+  // Link i's inertial, written on link i or on its fixed child "link<i>_part" (then
+  // parts_[i] places the part in link i).
+  void fixedPart(int i) {
+    const bool split = i > 0 && geardyn_test::detail::chance(rng_, 0.5);
+    split_[static_cast<std::size_t>(i)] = split;
+    if (split) parts_[static_cast<std::size_t>(i)] = randomPlacement();
+    const Placement<double>& part = parts_[static_cast<std::size_t>(i)];
+    if (i > 0) {
+      const auto& joint = robot_.joints[static_cast<std::size_t>(i - 1)];
+      Placement<double> frame;  // the inertial's frame in the frame it is written in
+      frame.rotation = part.rotation.transpose() * geardyn_test::detail::randomRotation(rng_);
+      frame.translation = part.rotation.transpose() * (joint.link_com - part.translation);
+      const Matrix3d inertia =
+          (part.rotation * frame.rotation).transpose() * joint.link_inertia * (part.rotation * frame.rotation);
+      out_ << "<link name=\"" << (split ? name(i) + "\"/>\n<link name=\"" + name(i) + "_part" : name(i)) << "\">"
+           << "<inertial>" << origin(frame) << "<mass value=\"" << joint.link_mass << "\"/><inertia ixx=\""
+           << inertia(0, 0) << "\" ixy=\"" << inertia(0, 1) << "\" ixz=\"" << inertia(0, 2) << "\" iyy=\""
+           << inertia(1, 1) << "\" iyz=\"" << inertia(1, 2) << "\" izz=\"" << inertia(2, 2) << "\"/></inertial></link>\n";
+    }
+    if (split) {
+      out_ << "<joint name=\"fix" << i << "\" type=\"fixed\"><parent link=\"" << name(i) << "\"/><child link=\""
+           << name(i) << "_part\"/>" << origin(part) << "</joint>\n";
+    }
+  }
+
+  void joint(int i) {
+    const auto& joint = robot_.joints[static_cast<std::size_t>(i - 1)];
+    Placement<double> placement;
+    placement.rotation = joint.R0;
+    placement.translation = joint.p0;
+    const char* type = joint.prismatic ? "prismatic" : geardyn_test::detail::chance(rng_, 0.5) ? "continuous" : "revolute";
+    out_ << "<joint name=\"joint" << i << "\" type=\"" << type << "\"><parent link=\"" << name(joint.parent)
+         << "\"/><child link=\"" << name(i) << "\"/>" << origin(placement) << "<axis xyz=\"" << triple(joint.axis)
+         << "\"/>" << (std::string(type) == "continuous" ? "" : "<limit lower=\"-10\" upper=\"10\" effort=\"1\" velocity=\"1\"/>")
+         << "</joint>\n";
+  }
+
+  void transmission(int i) {
+    const auto& joint = robot_.joints[static_cast<std::size_t>(i - 1)];
+    if (!joint.has_rotor) return;
+    const int mount = geardyn_test::rotorMountLink(joint);
+    const bool on_part = split_[static_cast<std::size_t>(mount)] && geardyn_test::detail::chance(rng_, 0.5);
+    const Placement<double> part = on_part ? parts_[static_cast<std::size_t>(mount)] : Placement<double>();
+    const Vector3d center = part.rotation.transpose() * (joint.rotor_center - part.translation);
+    const Vector3d axis = part.rotation.transpose() * joint.rotor_axis;
+    std::ostringstream ratio;
+    ratio << std::setprecision(17) << joint.gear_ratio;
+    out_ << "<transmission name=\"t" << i << "\"><type>transmission_interface/SimpleTransmission</type><joint name=\"joint"
+         << i << "\"/><actuator name=\"m" << i << "\">"
+         << (geardyn_test::detail::chance(rng_, 0.5) ? "<mechanicalReduction>" + ratio.str() + "</mechanicalReduction>"
+                                                      : "<drake:gear_ratio value=\"" + ratio.str() + "\"/>")
+         << "<geardyn:rotor axial_inertia=\"" << joint.rotor_axial << "\" transverse_inertia=\"" << joint.rotor_transverse
+         << "\" mass=\"" << joint.rotor_mass << "\" link=\"" << name(mount) << (on_part ? "_part" : "") << "\" xyz=\""
+         << triple(center) << "\" axis=\"" << triple(axis) << "\"/></actuator></transmission>\n";
+  }
+
+  const geardyn_test::RefRobot& robot_;
+  std::mt19937& rng_;
+  std::ostringstream out_;
+  std::vector<Placement<double>> parts_;  // the fixed part of link i in link i
+  std::vector<bool> split_;                // whether link i has a fixed part
+};
+
+// Random chains and trees, with prismatic joints, lumped links and rotors on any link
+// (foreign mounts, on fixed parts): the loaded model's torques equal the Lagrange oracle's
+// (eqs 13-18, an independent derivation) in every rotor model.
+TEST(UrdfRandom, LoadedModelsEqualTheLagrangeOracle) {
+  std::mt19937 rng(20261217);
+  double worst = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    geardyn_test::RandomRobotOptions options;
+    options.dof = 1 + trial % 8;
+    options.tree = trial % 2 == 1;
+    const geardyn_test::RefRobot robot = geardyn_test::randomRobot(rng, options);
+    const std::string xml = RandomUrdf(robot, rng).write();
+    geardyn::urdf::LoadReport report;
+    const geardyn::Model<double> model = geardyn::urdf::loadString(xml, "random.urdf", {}, &report);
+    EXPECT_TRUE(report.warnings.empty()) << report.warnings.front().text();
+    ASSERT_EQ(model.dof(), options.dof);
+    // The loader numbers a tree's joints depth first, the reference in its own order:
+    // geardyn joint k is the reference's joint order[k], matched by name.
+    Eigen::PermutationMatrix<Eigen::Dynamic> to_geardyn(model.dof());
+    for (int k = 1; k <= model.dof(); ++k) to_geardyn.indices()[std::stoi(model.jointName(k).substr(5)) - 1] = k - 1;
+    geardyn::Data<double> data(model);
+    for (int sample = 0; sample < 3; ++sample) {
+      const Eigen::VectorXd q = geardyn_test::randomVector(rng, model.dof(), 2.0);
+      const Eigen::VectorXd dq = geardyn_test::randomVector(rng, model.dof(), 2.0);
+      const Eigen::VectorXd ddq = geardyn_test::randomVector(rng, model.dof(), 2.0);
+      const Eigen::VectorXd gq = to_geardyn * q, gdq = to_geardyn * dq, gddq = to_geardyn * ddq;
+      const std::pair<geardyn::RotorModel, geardyn_test::RefMode> modes[] = {
+          {geardyn::RotorModel::Complete, geardyn_test::RefMode::Complete},
+          {geardyn::RotorModel::Approximate, geardyn_test::RefMode::Approximate},
+          {geardyn::RotorModel::Rigid, geardyn_test::RefMode::Rigid}};
+      for (const auto& [mode, reference] : modes) {
+        const Eigen::VectorXd expected = geardyn_test::inverseDynamics(robot, q, dq, ddq, reference);
+        const Eigen::VectorXd tau = to_geardyn.transpose() * geardyn::rnea(model, data, gq, gdq, gddq, mode);
+        const double error = geardyn_test::relativeError(tau, expected);
+        worst = std::max(worst, error);
+        EXPECT_LT(error, 1e-9) << "trial " << trial << "\n" << xml;
+      }
+    }
+  }
+  RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
 // ---- Errors -------------------------------------------------------------------
