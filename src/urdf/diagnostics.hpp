@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -16,8 +17,8 @@
 
 namespace geardyn::urdf::detail {
 
-/// Errors and warnings of one document, reported in the order of their lines. Strict:
-/// warnings are errors.
+/// Errors and warnings of one document, reported in the order of their lines (those of the
+/// whole document last). Strict: warnings are errors.
 /// After max_errors errors, further ones are only counted.
 class Diagnostics {
  public:
@@ -61,8 +62,10 @@ class Diagnostics {
   std::vector<Diagnostic> warnings() const { return inLineOrder(warnings_); }
 
  private:
+  // By line; those of the whole document (line 0) last.
   static std::vector<Diagnostic> inLineOrder(std::vector<Diagnostic> found) {
-    std::stable_sort(found.begin(), found.end(), [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
+    const auto key = [](const Diagnostic& d) { return d.line > 0 ? d.line : std::numeric_limits<int>::max(); };
+    std::stable_sort(found.begin(), found.end(), [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
     return found;
   }
 

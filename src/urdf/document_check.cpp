@@ -383,7 +383,12 @@ void checkTree(const DocumentIndex& index, Diagnostics& diagnostics) {
     }
     reach_a_root.insert(path.begin(), path.end());
   }
-  if (roots.empty() && !index.links.empty()) diagnostics.error(0, "no root link: every link is a joint's child");
+  const bool dangling_parent = std::any_of(index.joints.begin(), index.joints.end(), [&](const auto& entry) {
+    return !entry.second.parent.empty() && !index.links.count(entry.second.parent);
+  });
+  if (roots.empty() && !index.links.empty() && !dangling_parent) {
+    diagnostics.error(0, "no root link: every link is a joint's child");
+  }
 }
 
 }  // namespace
