@@ -108,8 +108,9 @@ inline constexpr double kAcceleration = 10.0;                  // ± this always
 SampleRange sampleRange(const Model<double>& model, int i) {
   SampleRange range{-kUnlimitedPosition, kUnlimitedPosition, kDefaultSpeed, kAcceleration};
   if (const auto& limits = model.limits(i)) {
-    if (std::isfinite(limits->lower)) range.q_low = limits->lower;
-    if (std::isfinite(limits->upper)) range.q_high = limits->upper;
+    // lower = upper: urdfdom reads a <limit> without lower and upper as 0 and 0; no range.
+    if (limits->lower < limits->upper && std::isfinite(limits->lower)) range.q_low = limits->lower;
+    if (limits->lower < limits->upper && std::isfinite(limits->upper)) range.q_high = limits->upper;
     if (std::isfinite(limits->velocity) && limits->velocity > 0) range.dq_max = limits->velocity;
   }
   return range;
