@@ -616,7 +616,7 @@ TEST(UrdfErrors, AllAtOnceWithTheirLines) {
   two.max_errors = 2;
   const auto capped = loadError(xml, two).diagnostics();
   ASSERT_EQ(capped.size(), 3u);
-  EXPECT_EQ(capped.back().text(), "robot.urdf: ... and 3 more errors (LoadOptions::max_errors)");
+  EXPECT_EQ(capped.back().text(), "robot.urdf: ... and 3 more errors");
 }
 
 TEST(UrdfErrors, Transmissions) {
@@ -747,6 +747,18 @@ TEST(UrdfWarnings, DrakeTagsReadAsDrakeReadsThem) {
   EXPECT_FALSE(geardyn::urdf::loadString(no_effort, "robot.urdf", {}, nullptr).rotor(1));
 }
 
+TEST(UrdfWarnings, LimitWithoutLowerAndUpperHasNoPositionLimits) {
+  const std::string xml = edited("<limit lower=\"-1\" upper=\"1\" velocity=\"2\" effort=\"50\"/>",
+                                 "<limit velocity=\"2\" effort=\"50\"/>");
+  expectWarning(xml, "<limit velocity=\"2\" effort=\"50\"/>",
+                "joint 'elbow_b': <limit> has neither lower nor upper: taken as no position limit (the URDF default, 0 "
+                "and 0, would hold the joint still)");
+  const auto limits = *geardyn::urdf::loadString(xml, "robot.urdf", {}, nullptr).limits(4);
+  EXPECT_EQ(limits.lower, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(limits.upper, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(limits.velocity, 2);
+}
+
 TEST(UrdfWarnings, Vocabulary) {
   expectWarning(edited("<geardyn:rotor axial_inertia=\"5e-5\"", "<geardyn:rotr axial_inertia=\"5e-5\""), "<geardyn:rotr",
                 "unknown geardyn element 'geardyn:rotr' (did you mean 'geardyn:rotor'?): ignored");
@@ -771,13 +783,14 @@ TEST(UrdfWarnings, Vocabulary) {
 }
 
 TEST(UrdfWarnings, WithoutAReportTheyGoToStandardError) {
+  const std::string xml = edited("<geardyn:rotor axial_inertia=\"5e-5\"", "<geardyn:rotr axial_inertia=\"5e-5\"");
   std::ostringstream captured;
   std::streambuf* const previous = std::cerr.rdbuf(captured.rdbuf());
-  geardyn::urdf::loadString(edited("<geardyn:rotor axial_inertia=\"5e-5\"", "<geardyn:rotr axial_inertia=\"5e-5\""),
-                            "robot.urdf");
+  geardyn::urdf::loadString(xml, "robot.urdf");
   std::cerr.rdbuf(previous);
-  EXPECT_NE(captured.str().find("robot.urdf:"), std::string::npos) << captured.str();
-  EXPECT_NE(captured.str().find("unknown geardyn element 'geardyn:rotr'"), std::string::npos) << captured.str();
+  EXPECT_EQ(captured.str(), "robot.urdf:" + std::to_string(lineOf(xml, "<geardyn:rotr")) +
+                                ": warning: unknown geardyn element 'geardyn:rotr' (did you mean 'geardyn:rotor'?): "
+                                "ignored\n");
 }
 
 // ---- Inertias -------------------------------------------------------------------
@@ -865,6 +878,26 @@ TEST(UrdfSrdf, RotorParamsAsPinocchioReadsThem) {
   ASSERT_EQ(home.values.size(), 1u);
   EXPECT_EQ(home.values[0], std::make_pair(std::string("shoulder"), 0.5));
   EXPECT_EQ(home.ignored, (std::vector<std::string>{"root_joint", "bracket"}));
+}
+
+TEST(UrdfSrdf, GroupStatesSetTwice) {
+  LoadOptions options;
+  options.srdf = writeFile("twice.srdf", "<robot name=\"tree\">\n<group_state name=\"s\" group=\"a\">\n"
+                                         "<joint name=\"wrist\" value=\"1\"/>\n<joint name=\"wrist\" value=\"2\"/>\n"
+                                         "</group_state>\n<group_state name=\"s\" group=\"b\">\n"
+                                         "<joint name=\"wrist\" value=\"3\"/><joint name=\"slide\" value=\"0.1\"/>\n"
+                                         "</group_state>\n</robot>");
+  LoadReport report;
+  geardyn::urdf::loadString(kTree, "robot.urdf", options, &report);
+  ASSERT_EQ(report.warnings.size(), 2u);
+  EXPECT_EQ(report.warnings[0].text(), options.srdf + ":4: <group_state name='s'> joint 'wrist' is set twice: the last "
+                                                      "value is used");
+  EXPECT_EQ(report.warnings[1].text(), options.srdf + ":6: <group_state name='s'> is defined twice: the last one is "
+                                                      "used, as in Pinocchio");
+  ASSERT_EQ(report.group_states.size(), 1u);
+  EXPECT_EQ(report.group_states[0].group, "b");
+  EXPECT_EQ(report.group_states[0].values,
+            (std::vector<std::pair<std::string, double>>{{"wrist", 3.0}, {"slide", 0.1}}));
 }
 
 TEST(UrdfSrdf, ErrorsNameTheSrdf) {

@@ -107,7 +107,8 @@ struct LoadReport {
 ///   principal moment, or the triangle inequality violated beyond round-off) loads with a
 ///   warning naming the link and its principal moments, and is refused when strict.
 ///
-/// Warnings go to `report->warnings`; without a report, to std::cerr, one per line.
+/// Warnings go to `report->warnings`; without a report, to std::cerr, one per line
+/// ("source:line: warning: message").
 /// @throws Error listing every problem found, each with its file and line.
 Model<double> loadFile(const std::string& path, const LoadOptions& options = {}, LoadReport* report = nullptr);
 

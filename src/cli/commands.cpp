@@ -105,14 +105,28 @@ inline constexpr double kUnlimitedPosition = 3.141592653589793;  // ± this with
 inline constexpr double kDefaultSpeed = 2.0;                   // ± this without a velocity limit
 inline constexpr double kAcceleration = 10.0;                  // ± this always
 
+/// The position range of joint i, if it has one: a lower limit below the upper one (either
+/// may be infinite).
+std::optional<std::pair<double, double>> positionRange(const Model<double>& model, int i) {
+  const auto& limits = model.limits(i);
+  if (!limits || !(limits->lower < limits->upper)) return std::nullopt;
+  return std::make_pair(limits->lower, limits->upper);
+}
+
+/// The velocity limit of joint i, if it has one (finite, positive).
+std::optional<double> velocityLimit(const Model<double>& model, int i) {
+  const auto& limits = model.limits(i);
+  if (!limits || !std::isfinite(limits->velocity) || !(limits->velocity > 0)) return std::nullopt;
+  return limits->velocity;
+}
+
 SampleRange sampleRange(const Model<double>& model, int i) {
   SampleRange range{-kUnlimitedPosition, kUnlimitedPosition, kDefaultSpeed, kAcceleration};
-  if (const auto& limits = model.limits(i)) {
-    // lower = upper: urdfdom reads a <limit> without lower and upper as 0 and 0; no range.
-    if (limits->lower < limits->upper && std::isfinite(limits->lower)) range.q_low = limits->lower;
-    if (limits->lower < limits->upper && std::isfinite(limits->upper)) range.q_high = limits->upper;
-    if (std::isfinite(limits->velocity) && limits->velocity > 0) range.dq_max = limits->velocity;
+  if (const auto position = positionRange(model, i)) {
+    if (std::isfinite(position->first)) range.q_low = position->first;
+    if (std::isfinite(position->second)) range.q_high = position->second;
   }
+  if (const auto velocity = velocityLimit(model, i)) range.dq_max = *velocity;
   return range;
 }
 
@@ -210,21 +224,6 @@ std::vector<int> selectJoints(const std::string& command, const Model<double>& m
 }
 
 // ---- Joint limits ---------------------------------------------------------------------
-
-/// The position range of joint i, if it has one: a lower limit below the upper one
-/// (urdfdom reads a <limit> without lower and upper as 0 and 0, which is not checked).
-std::optional<std::pair<double, double>> positionRange(const Model<double>& model, int i) {
-  const auto& limits = model.limits(i);
-  if (!limits || !(limits->lower < limits->upper)) return std::nullopt;
-  return std::make_pair(limits->lower, limits->upper);
-}
-
-/// The velocity limit of joint i, if it has one (finite, positive).
-std::optional<double> velocityLimit(const Model<double>& model, int i) {
-  const auto& limits = model.limits(i);
-  if (!limits || !std::isfinite(limits->velocity) || !(limits->velocity > 0)) return std::nullopt;
-  return limits->velocity;
-}
 
 /// "[lower, upper] rad".
 std::string rangeText(double lower, double upper, JointType type) {

@@ -53,7 +53,7 @@ class Diagnostics {
     std::vector<Diagnostic> errors = inLineOrder(errors_);
     if (unreported_ > 0) {
       errors.push_back({source_, 0, "... and " + std::to_string(unreported_) + " more error" +
-                                        (unreported_ == 1 ? "" : "s") + " (LoadOptions::max_errors)"});
+                                        (unreported_ == 1 ? "" : "s")});
     }
     throw Error(std::move(errors));
   }

@@ -245,6 +245,11 @@ void checkLimit(const tinyxml2::XMLElement& joint, JointEntry& entry, const std:
       diagnostics.error(*limit, owner + ": <limit> has no " + required + " attribute");
     }
   }
+  if (entry.type != "continuous" && !limit->Attribute("lower") && !limit->Attribute("upper")) {
+    entry.unbounded = true;
+    diagnostics.warning(*limit, owner + ": <limit> has neither lower nor upper: taken as no position limit (the "
+                                        "URDF default, 0 and 0, would hold the joint still)");
+  }
   const auto lower = number(*limit, "lower", owner, diagnostics);
   const auto upper = number(*limit, "upper", owner, diagnostics);
   entry.effort = number(*limit, "effort", owner, diagnostics);

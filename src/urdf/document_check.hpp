@@ -18,6 +18,9 @@ struct JointEntry {
   std::string child;
   /// `<limit effort>`, when given (Drake skips the transmission of a joint whose effort is 0).
   std::optional<double> effort;
+  /// A `<limit>` of a revolute or prismatic joint without lower and upper: no position
+  /// limits (urdfdom would read 0 and 0).
+  bool unbounded = false;
   /// `<dynamics>`, when given.
   std::optional<JointDynamics> dynamics;
 };

@@ -162,7 +162,10 @@ class Loader {
     if (report) {
       *report = std::move(out);
     } else {
-      for (const Diagnostic& warning : out.warnings) std::cerr << warning.text() << " [warning]\n";
+      for (const Diagnostic& warning : out.warnings) {
+        std::cerr << warning.source << (warning.line > 0 ? ":" + std::to_string(warning.line) : "") << ": warning: "
+                  << warning.message << "\n";
+      }
     }
     return std::move(*model);
   }
@@ -179,7 +182,7 @@ class Loader {
                        masses_[i].inertial(), joint.name, joint.child_link_name);
       if (joint.limits) {
         JointLimits<double> limits;
-        if (joint.type != ::urdf::Joint::CONTINUOUS) {
+        if (joint.type != ::urdf::Joint::CONTINUOUS && !index_.joints.at(joint.name).unbounded) {
           limits.lower = joint.limits->lower;
           limits.upper = joint.limits->upper;
         }
@@ -289,6 +292,9 @@ class Loader {
                                             "' has " + std::to_string(value.values.size()) +
                                             " values: it moves along one coordinate");
         } else {
+          const auto same = std::find_if(out.values.begin(), out.values.end(),
+                                         [&](const auto& earlier) { return earlier.first == value.joint; });
+          if (same != out.values.end()) out.values.erase(same);  // set twice: the last value (warned)
           out.values.emplace_back(value.joint, value.values.front());
         }
       }

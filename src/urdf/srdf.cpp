@@ -1,5 +1,6 @@
 #include "srdf.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace geardyn::urdf::detail {
@@ -19,11 +20,11 @@ std::optional<double> requiredNumber(const tinyxml2::XMLElement& element, const 
 
 void readRotorParams(const tinyxml2::XMLElement& params, Srdf& srdf, Diagnostics& diagnostics) {
   for (const auto* joint = params.FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
-    const std::string owner = "<rotor_params> joint '" + attribute(*joint, "name") + "'";
     if (!joint->Attribute("name")) {
       diagnostics.error(*joint, "a <rotor_params> <joint> has no name attribute");
       continue;
     }
+    const std::string owner = "<rotor_params> joint '" + attribute(*joint, "name") + "'";
     const auto inertia = requiredNumber(*joint, "mass", owner, diagnostics);
     const auto gear_ratio = requiredNumber(*joint, "gear_ratio", owner, diagnostics);
     if (inertia && *inertia < 0) {
@@ -50,7 +51,19 @@ void readGroupState(const tinyxml2::XMLElement& state, Srdf& srdf, Diagnostics& 
       value.values.push_back(*number);
     }
     if (value.values.empty()) diagnostics.error(*joint, owner + " has no value");
+    const bool again = std::any_of(out.joints.begin(), out.joints.end(),
+                                   [&](const SrdfJointValue& earlier) { return earlier.joint == value.joint; });
+    if (again) diagnostics.warning(*joint, owner + " is set twice: the last value is used");
     out.joints.push_back(value);
+  }
+  const bool again = std::any_of(srdf.group_states.begin(), srdf.group_states.end(),
+                                 [&](const SrdfGroupState& earlier) { return earlier.name == out.name; });
+  if (again) {
+    diagnostics.warning(state, "<group_state name='" + out.name + "'> is defined twice: the last one is used, as in "
+                               "Pinocchio");
+    srdf.group_states.erase(std::remove_if(srdf.group_states.begin(), srdf.group_states.end(),
+                                           [&](const SrdfGroupState& earlier) { return earlier.name == out.name; }),
+                            srdf.group_states.end());
   }
   srdf.group_states.push_back(out);
 }

@@ -738,14 +738,17 @@ TEST_F(Cli, RowsOutsideTheLimitsOneWarningAtTheEnd) {
 }
 
 TEST_F(Cli, LimitWithoutLowerAndUpperIsNoPositionRange) {
-  // urdfdom reads <limit velocity effort/> as lower = upper = 0: not taken as a range.
+  // <limit velocity effort/>: no position limits (the loader warns; urdfdom would read 0, 0).
   std::string urdf = twoJointArm();
   const std::string limit = "<limit lower=\"0.5\" upper=\"1.5\" velocity=\"2\" effort=\"10\"/>";
   urdf.replace(urdf.find(limit), limit.size(), "<limit velocity=\"2\" effort=\"10\"/>");
   const std::string model = file("arm0.urdf", urdf);
   const Outcome result = run({"torques", model, "-"}, file("q.csv", "q:j1,q:j2,dq:j1,dq:j2,ddq:j1,ddq:j2\n2,0,1.5,0,0,0\n"));
   ASSERT_EQ(result.status, 0) << result.err;
-  EXPECT_EQ(result.err, "");
+  EXPECT_EQ(result.err.find("warning:"), result.err.rfind("warning:")) << result.err;  // one warning, the loader's
+  EXPECT_NE(result.err.find("joint 'j1': <limit> has neither lower nor upper: taken as no position limit"),
+            std::string::npos)
+      << result.err;
   EXPECT_EQ(run({"template", model}).out, "t,q:j1,q:j2,dq:j1,dq:j2,ddq:j1,ddq:j2\n0,0,0,0,0,0,0\n");
   EXPECT_NE(run({"info", model}).out.find("  1  j1     [-3.14159, 3.14159] rad  +-2 rad/s"), std::string::npos);
   const Outcome fast = run({"torques", model, "-"}, file("dq.csv", "q:j1,q:j2,dq:j1,dq:j2,ddq:j1,ddq:j2\n2,0,-2.5,0,0,0\n"));
