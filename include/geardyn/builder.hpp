@@ -5,6 +5,9 @@
 
 #include "geardyn/model.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -14,6 +17,35 @@
 #include <vector>
 
 namespace geardyn {
+namespace detail {
+
+/// Why no rigid body has the symmetric inertia tensor `tensor` (kg m²), or nothing when
+/// one can: its principal moments I_1 ≤ I_2 ≤ I_3 must be ≥ 0 and satisfy the triangle
+/// inequality I_1 + I_2 ≥ I_3, each up to round-off, max(1e-9 I_3, 1e-12 kg m²) (and
+/// never below 100 ε I_3 for the scalar's ε). A positive semi-definite tensor (a slender
+/// rod, a point mass) passes. The message gives the principal moments.
+template <class Real> std::optional<std::string> inertiaViolation(const Eigen::Matrix<Real, 3, 3>& tensor) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 3, 3>> solver(tensor, Eigen::EigenvaluesOnly);
+  const Eigen::Matrix<Real, 3, 1> moments = solver.eigenvalues();  // ascending
+  const Real round_off = std::max({Real(1e-9) * std::abs(moments[2]), Real(1e-12),
+                                   Real(100) * std::numeric_limits<Real>::epsilon() * std::abs(moments[2])});
+  std::ostringstream message;
+  message.precision(6);
+  const auto shown = [round_off](Real moment) { return std::abs(moment) <= round_off ? Real(0) : moment; };
+  message << "principal moments " << shown(moments[0]) << ", " << shown(moments[1]) << ", " << shown(moments[2]);
+  if (moments[0] < -round_off) {
+    message << ": " << moments[0] << " is negative";
+    return message.str();
+  }
+  if (moments[0] + moments[1] < moments[2] - round_off) {
+    message << " violate the triangle inequality: " << shown(moments[0]) << " + " << shown(moments[1]) << " < "
+            << moments[2];
+    return message.str();
+  }
+  return std::nullopt;
+}
+
+}  // namespace detail
 
 /// Collects a robot description and turns it into a validated Model.
 ///

@@ -1,6 +1,6 @@
 #include "document_check.hpp"
 
-#include "geardyn/types.hpp"
+#include "geardyn/builder.hpp"
 
 #include <algorithm>
 #include <cctype>
