@@ -631,11 +631,16 @@ TEST(UrdfErrors, Transmissions) {
               "transmission 'again': joint 'wrist' already has transmission 'wrist_transmission'");
   expectError(withTransmission("<transmission name=\"diff\"><joint name=\"elbow_b\"/><joint name=\"wrist\"/>"
                                "<actuator name=\"a\"><drake:rotor_inertia value=\"1e-4\"/></actuator></transmission>"),
-              "transmission 'diff' drives 2 joints with 1 actuator and carries rotor inertia: geardyn reads rotors of "
-              "simple transmissions (one joint, one actuator) only");
+              "transmission 'diff' drives 2 joints with 1 actuator, and it carries rotor inertia: rotors of "
+              "transmissions over several joints or actuators are not supported yet");
   expectError(withTransmission("<transmission name=\"ghost\"><joint name=\"knee\"/>"
                                "<actuator name=\"a\"><geardyn:rotor axial_inertia=\"1e-4\"/></actuator></transmission>"),
-              "transmission 'ghost' names joint 'knee', which does not exist and carries rotor inertia");
+              "transmission 'ghost' names joint 'knee', which does not exist, and it carries rotor inertia: it would "
+              "be lost");
+  expectError(edited("<type>transmission_interface/SimpleTransmission</type>", "<type>acme/Harmonic</type>"),
+              "transmission 'shoulder_transmission' is of type 'acme/Harmonic', which geardyn does not model (one "
+              "joint, one actuator, one gear ratio is a SimpleTransmission), and it carries rotor inertia: declare its "
+              "rotor with <geardyn:rotor> to have it read as a simple transmission");
   expectError(edited("link=\"l2b\" xyz=\"0 0 0.05\"", "link=\"l9\" xyz=\"0 0 0.05\""),
               "transmission 'wrist_transmission': <geardyn:rotor> attribute link='l9' names a link that does not exist");
   expectError(edited("axis=\"0 0 1\"/>", "axis=\"0 0 0\"/>"),
@@ -662,7 +667,7 @@ TEST(UrdfErrors, Transmissions) {
   expectError(edited("<drake:gear_ratio value=\"2000\"/>", "<drake:gear_ratio/>"),
               "transmission 'slide_transmission': <drake:gear_ratio> has no value attribute");
   expectError(edited("<actuator name=\"slide_motor\">", "<actuator name=\"a\"/><actuator name=\"slide_motor\">"),
-              "transmission 'slide_transmission' drives 1 joint with 2 actuators and carries rotor inertia");
+              "transmission 'slide_transmission' drives 1 joint with 2 actuators, and it carries rotor inertia");
 }
 
 TEST(UrdfErrors, InertialsNameTheLinkAndLine) {

@@ -47,15 +47,16 @@ class Transmission {
   /// The one joint it drives, or nothing (with a message) if it is not one geardyn reads.
   std::optional<std::string> drivenJoint(const DocumentIndex& index) const {
     if (joints_.size() != 1 || actuators_.size() > 1) {
-      ignore(element_, "drives " + std::to_string(joints_.size()) + " joint" + (joints_.size() == 1 ? "" : "s") +
-                           " with " + std::to_string(actuators_.size()) + " actuator" +
-                           (actuators_.size() == 1 ? "" : "s"));
+      ignore(element_,
+             "drives " + std::to_string(joints_.size()) + " joint" + (joints_.size() == 1 ? "" : "s") + " with " +
+                 std::to_string(actuators_.size()) + " actuator" + (actuators_.size() == 1 ? "" : "s"),
+             "rotors of transmissions over several joints or actuators are not supported yet");
       return std::nullopt;
     }
     const std::string joint = attribute(*joints_.front(), "name");
     const auto entry = index.joints.find(joint);
     if (entry == index.joints.end()) {
-      ignore(*joints_.front(), "names joint '" + joint + "', which does not exist");
+      ignore(*joints_.front(), "names joint '" + joint + "', which does not exist", "it would be lost");
       return std::nullopt;
     }
     if (entry->second.type == "fixed") {
@@ -63,8 +64,10 @@ class Transmission {
       return std::nullopt;
     }
     if (!type_.empty() && type_.find("SimpleTransmission") == std::string::npos && !rotor_) {
-      ignore(element_, "is of type '" + type_ + "', which geardyn does not model (one joint, one actuator, one gear "
-                       "ratio is a SimpleTransmission)");
+      ignore(element_,
+             "is of type '" + type_ + "', which geardyn does not model (one joint, one actuator, one gear ratio is a "
+             "SimpleTransmission)",
+             "declare its rotor with <geardyn:rotor> to have it read as a simple transmission");
       return std::nullopt;
     }
     const bool drake_tags = actuator_ && (actuator_->FirstChildElement("drake:gear_ratio") ||
@@ -96,11 +99,11 @@ class Transmission {
   }
 
  private:
-  // Ignored: a warning without rotor inertia (it changes no torque), an error with it.
-  void ignore(const tinyxml2::XMLElement& where, const std::string& why) const {
+  // Ignored: a warning without rotor inertia (it changes no torque); with it, an error
+  // that says `with_inertia`.
+  void ignore(const tinyxml2::XMLElement& where, const std::string& why, const std::string& with_inertia) const {
     if (carries_inertia_) {
-      diagnostics_.error(where, label_ + " " + why + " and carries rotor inertia: geardyn reads rotors of simple "
-                                                     "transmissions (one joint, one actuator) only");
+      diagnostics_.error(where, label_ + " " + why + ", and it carries rotor inertia: " + with_inertia);
     } else {
       diagnostics_.warning(where, label_ + " " + why + ": ignored (without rotor inertia a transmission changes no "
                                                        "torque)");
