@@ -33,6 +33,25 @@ std::optional<Eigen::VectorXd> parseNumbers(const char* text, int count) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), count);
 }
 
+std::optional<Eigen::VectorXd> attributeNumbers(const tinyxml2::XMLElement& element, const char* name, int count,
+                                                const std::string& owner, Diagnostics& diagnostics) {
+  const char* value = element.Attribute(name);
+  if (!value) return std::nullopt;
+  const auto parsed = parseNumbers(value, count);
+  if (!parsed) {
+    static const char* const kCounts[] = {"", "a number", "two numbers", "three numbers"};
+    diagnostics.error(element, owner + ": " + tag(element) + " attribute " + name + "='" + value + "' is not " +
+                                   (count <= 3 ? kCounts[count] : std::to_string(count) + " numbers"));
+  }
+  return parsed;
+}
+
+std::optional<double> attributeNumber(const tinyxml2::XMLElement& element, const char* name, const std::string& owner,
+                                      Diagnostics& diagnostics) {
+  const auto parsed = attributeNumbers(element, name, 1, owner, diagnostics);
+  return parsed ? std::optional<double>((*parsed)[0]) : std::nullopt;
+}
+
 namespace {
 
 // Optimal string alignment distance: insertions, deletions, substitutions and

@@ -84,6 +84,15 @@ std::optional<double> parseNumber(const char* text);
 /// `count` numbers separated by white space ("x y z" for count 3).
 std::optional<Eigen::VectorXd> parseNumbers(const char* text, int count);
 
+/// The attribute `name` of `element` as `count` numbers, if it is there; if they do not
+/// parse, an error "<owner>: <tag> attribute name='value' is not a number" (or "is not
+/// three numbers") and nothing.
+std::optional<Eigen::VectorXd> attributeNumbers(const tinyxml2::XMLElement& element, const char* name, int count,
+                                                const std::string& owner, Diagnostics& diagnostics);
+/// attributeNumbers for one number.
+std::optional<double> attributeNumber(const tinyxml2::XMLElement& element, const char* name, const std::string& owner,
+                                      Diagnostics& diagnostics);
+
 /// The attribute's value, or "" when it is absent.
 inline std::string attribute(const tinyxml2::XMLElement& element, const char* name) {
   const char* value = element.Attribute(name);

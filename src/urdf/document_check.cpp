@@ -152,41 +152,20 @@ class VocabularyCheck {
   int xacro_line_ = 0;
 };
 
-// ---- Numbers ------------------------------------------------------------------------
-
-// Checks that the attribute, if present, holds `count` numbers; returns them.
-std::optional<Eigen::VectorXd> numbers(const tinyxml2::XMLElement& element, const char* name, int count,
-                                       const std::string& owner, Diagnostics& diagnostics) {
-  const char* value = element.Attribute(name);
-  if (!value) return std::nullopt;
-  const auto parsed = parseNumbers(value, count);
-  if (!parsed) {
-    diagnostics.error(element, owner + ": " + tag(element) + " attribute " + name + "='" + value + "' is not " +
-                                   (count == 1 ? "a number" : std::to_string(count) + " numbers"));
-  }
-  return parsed;
-}
-
-std::optional<double> number(const tinyxml2::XMLElement& element, const char* name, const std::string& owner,
-                             Diagnostics& diagnostics) {
-  const auto parsed = numbers(element, name, 1, owner, diagnostics);
-  return parsed ? std::optional<double>((*parsed)[0]) : std::nullopt;
-}
+// ---- Origins and links --------------------------------------------------------------
 
 void checkOrigin(const tinyxml2::XMLElement& parent, const std::string& owner, Diagnostics& diagnostics) {
   if (const auto* origin = parent.FirstChildElement("origin")) {
-    numbers(*origin, "xyz", 3, owner, diagnostics);
-    numbers(*origin, "rpy", 3, owner, diagnostics);
+    attributeNumbers(*origin, "xyz", 3, owner, diagnostics);
+    attributeNumbers(*origin, "rpy", 3, owner, diagnostics);
   }
 }
-
-// ---- Links --------------------------------------------------------------------------
 
 void checkInertial(const tinyxml2::XMLElement& inertial, const std::string& link, Diagnostics& diagnostics) {
   const std::string owner = "link '" + link + "'";
   checkOrigin(inertial, owner, diagnostics);
   if (const auto* mass = inertial.FirstChildElement("mass")) {
-    const auto value = number(*mass, "value", owner, diagnostics);
+    const auto value = attributeNumber(*mass, "value", owner, diagnostics);
     if (value && *value < 0) diagnostics.error(*mass, owner + ": negative mass " + attribute(*mass, "value"));
   }
   const auto* inertia = inertial.FirstChildElement("inertia");
@@ -198,7 +177,7 @@ void checkInertial(const tinyxml2::XMLElement& inertial, const std::string& link
     if (!inertia->Attribute(kNames[k])) {
       diagnostics.warning(*inertia, owner + ": <inertia> has no " + kNames[k] + " attribute: it is taken as 0");
     }
-    const auto value = number(*inertia, kNames[k], owner, diagnostics);
+    const auto value = attributeNumber(*inertia, kNames[k], owner, diagnostics);
     if (inertia->Attribute(kNames[k]) && !value) complete = false;
     values[k] = value.value_or(0.0);
   }
@@ -250,10 +229,10 @@ void checkLimit(const tinyxml2::XMLElement& joint, JointEntry& entry, const std:
     diagnostics.warning(*limit, owner + ": <limit> has neither lower nor upper: taken as no position limit (the "
                                         "URDF default, 0 and 0, would hold the joint still)");
   }
-  const auto lower = number(*limit, "lower", owner, diagnostics);
-  const auto upper = number(*limit, "upper", owner, diagnostics);
-  entry.effort = number(*limit, "effort", owner, diagnostics);
-  number(*limit, "velocity", owner, diagnostics);
+  const auto lower = attributeNumber(*limit, "lower", owner, diagnostics);
+  const auto upper = attributeNumber(*limit, "upper", owner, diagnostics);
+  entry.effort = attributeNumber(*limit, "effort", owner, diagnostics);
+  attributeNumber(*limit, "velocity", owner, diagnostics);
   if (entry.type != "continuous" && lower.value_or(0.0) > upper.value_or(0.0)) {
     diagnostics.error(*limit, owner + ": <limit> lower " + attribute(*limit, "lower") + " is above upper " +
                                   attribute(*limit, "upper"));
@@ -266,28 +245,28 @@ void checkJointElements(const tinyxml2::XMLElement& joint, JointEntry& entry, co
   checkOrigin(joint, owner, diagnostics);
   const bool moving = kMovingTypes.count(entry.type) > 0;
   if (const auto* axis = joint.FirstChildElement("axis"); axis && moving) {
-    const auto xyz = numbers(*axis, "xyz", 3, owner, diagnostics);
+    const auto xyz = attributeNumbers(*axis, "xyz", 3, owner, diagnostics);
     if (xyz && xyz->norm() < 1e-12) diagnostics.error(*axis, owner + ": <axis> xyz='" + attribute(*axis, "xyz") + "' is zero");
   }
   if (moving) checkLimit(joint, entry, owner, diagnostics);
   if (const auto* dynamics = joint.FirstChildElement("dynamics")) {
-    const auto damping = number(*dynamics, "damping", owner, diagnostics);
-    const auto friction = number(*dynamics, "friction", owner, diagnostics);
+    const auto damping = attributeNumber(*dynamics, "damping", owner, diagnostics);
+    const auto friction = attributeNumber(*dynamics, "friction", owner, diagnostics);
     entry.dynamics = JointDynamics{name, damping.value_or(0.0), friction.value_or(0.0)};
   }
   if (const auto* calibration = joint.FirstChildElement("calibration")) {
     for (const char* attribute_name : {"rising", "falling", "reference_position"}) {
-      number(*calibration, attribute_name, owner, diagnostics);
+      attributeNumber(*calibration, attribute_name, owner, diagnostics);
     }
   }
   if (const auto* safety = joint.FirstChildElement("safety_controller")) {
     for (const char* attribute_name : {"soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity"}) {
-      number(*safety, attribute_name, owner, diagnostics);
+      attributeNumber(*safety, attribute_name, owner, diagnostics);
     }
   }
   if (const auto* mimic = joint.FirstChildElement("mimic")) {
-    number(*mimic, "multiplier", owner, diagnostics);
-    number(*mimic, "offset", owner, diagnostics);
+    attributeNumber(*mimic, "multiplier", owner, diagnostics);
+    attributeNumber(*mimic, "offset", owner, diagnostics);
     if (!mimic->Attribute("joint")) {
       diagnostics.error(*mimic, owner + ": <mimic> has no joint attribute");
     } else if (moving) {

@@ -198,9 +198,7 @@ class Transmission {
       diagnostics_.error(element, label_ + ": " + tag(element) + " has no " + name + " attribute");
       return std::nullopt;
     }
-    const auto parsed = parseNumber(element.Attribute(name));
-    if (!parsed) diagnostics_.error(element, describe(element, name) + " is not a number");
-    return parsed;
+    return attributeNumber(element, name, label_, diagnostics_);
   }
   std::optional<double> nonNegative(const tinyxml2::XMLElement& element, const char* name) const {
     const auto parsed = value(element, name);
@@ -211,9 +209,7 @@ class Transmission {
     return parsed;
   }
   std::optional<Eigen::Vector3d> vector(const tinyxml2::XMLElement& element, const char* name) const {
-    if (!element.Attribute(name)) return std::nullopt;
-    const auto parsed = parseNumbers(element.Attribute(name), 3);
-    if (!parsed) diagnostics_.error(element, describe(element, name) + " is not three numbers");
+    const auto parsed = attributeNumbers(element, name, 3, label_, diagnostics_);
     return parsed ? std::optional<Eigen::Vector3d>(Eigen::Vector3d(*parsed)) : std::nullopt;
   }
 
