@@ -62,17 +62,17 @@ struct RobotDescription {
   std::vector<Joint> joints;  // joints[i-1] is joint i
   std::vector<Rotor> rotors;  // in joint order
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
-  int dof() const { return static_cast<int>(joints.size()); }
+  int nv() const { return static_cast<int>(joints.size()); }
   /// A serial chain: joint i's parent is link i-1 (what KDL's Chain can hold).
   bool isChain() const {
-    for (int i = 1; i <= dof(); ++i) {
+    for (int i = 1; i <= jointCount(); ++i) {
       if (joints[i - 1].parent != i - 1) return false;
     }
     return true;
   }
   /// k_r² I_m per joint (0 without a rotor): the armature of the usual model.
   Eigen::VectorXd armature() const {
-    Eigen::VectorXd out = Eigen::VectorXd::Zero(dof());
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(nv());
     for (const Rotor& r : rotors) out[r.joint - 1] = r.gear_ratio * r.gear_ratio * r.axial_inertia;
     return out;
   }
@@ -109,7 +109,7 @@ inline State randomState(int n, std::uint32_t seed) {
 }
 
 /// The timed state of a robot.
-inline State benchState(const RobotDescription& robot) { return randomState(robot.dof(), seedOf(robot.name)); }
+inline State benchState(const RobotDescription& robot) { return randomState(robot.nv(), seedOf(robot.name)); }
 
 /// Benchmark names are "<algorithm>/<library>/<variant>/<robot>", e.g.
 /// "rnea/geardyn/complete/panda" or "crba/pinocchio/armature/chain64"; report.py

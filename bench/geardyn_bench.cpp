@@ -109,7 +109,7 @@ int crossCheck(const std::vector<Robot>& robots, std::ostream& log) {
       << "pin aba" << std::setw(18) << "complete-approx" << "\n";
   for (const Robot& robot : robots) {
     const RobotDescription& d = robot.description;
-    const int n = d.dof();
+    const int n = d.nv();
     geardyn::Data<double> data(robot.model);
     double ext = -1, armature = -1, rigid = -1, kdl_rigid = -1, kdl_armature = -1, coupling = 0;
     double crba = -1, ext_mass = -1, aba = -1;

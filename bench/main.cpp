@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
 #endif
   std::cerr << "; " << compiler() << " " << GEARDYN_BENCH_CXX_FLAGS << "\n";
   for (const Robot& robot : robots) {
-    std::cerr << "  " << robot.name << " (n = " << robot.model.dof() << ", " << robot.description.rotors.size()
+    std::cerr << "  " << robot.name << " (n = " << robot.model.nv() << ", " << robot.description.rotors.size()
               << " rotors): " << robot.source << "\n";
   }
 
@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("kdl", kdl_peer::version() + " (Debian's shared library)");
 #endif
   for (const Robot& robot : robots) {
-    benchmark::AddCustomContext("robot." + robot.name, "n = " + std::to_string(robot.model.dof()) + ": " + robot.source);
+    benchmark::AddCustomContext("robot." + robot.name, "n = " + std::to_string(robot.model.nv()) + ": " + robot.source);
   }
 
   for (const Robot& robot : robots) {

@@ -81,7 +81,7 @@ pin::Data makeData(const pin::Model& model) {
 }
 
 int modelVelocities(const RobotDescription& robot, PeerModel kind) {
-  return robot.dof() + (kind == PeerModel::ExtendedTree ? static_cast<int>(robot.rotors.size()) : 0);
+  return robot.nv() + (kind == PeerModel::ExtendedTree ? static_cast<int>(robot.rotors.size()) : 0);
 }
 
 void reportSkipped(const RobotDescription& robot, PeerModel kind) {
@@ -108,7 +108,7 @@ struct Layout {
 pin::Model buildModel(const RobotDescription& robot, PeerModel kind, Layout& layout) {
   pin::Model model;
   model.gravity = pin::Motion(robot.gravity, Eigen::Vector3d::Zero());
-  const int n = robot.dof();
+  const int n = robot.nv();
   const bool extended = kind == PeerModel::ExtendedTree;
   std::vector<std::vector<int>> child_links(n + 1), rotors_on(n + 1);
   for (int i = 1; i <= n; ++i) child_links[robot.joints[i - 1].parent].push_back(i);
@@ -239,7 +239,7 @@ std::vector<Eigen::MatrixXd> massMatrices(const RobotDescription& robot, PeerMod
   std::vector<Eigen::MatrixXd> out;
   if (states.empty() || !dataFits(modelVelocities(robot, kind))) return out;
   Context context(robot, kind, states.front());
-  const int n = robot.dof();
+  const int n = robot.nv();
   const int nv = context.model.nv;
   // P maps q to the extended coordinates: identity on the joints, k_r on each rotor.
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(nv, n);

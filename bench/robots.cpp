@@ -109,7 +109,7 @@ Model<double> pandaArmFromUrdf(const std::string& path) {
   text << file.rdbuf();
   const std::string xml = std::regex_replace(text.str(), std::regex("<mimic[^>]*/>"), "");
   const Model<double> full = geardyn::urdf::loadString(xml, path);
-  if (full.dof() < 7) throw std::runtime_error(path + ": expected at least 7 joints, found " + std::to_string(full.dof()));
+  if (full.nv() < 7) throw std::runtime_error(path + ": expected at least 7 joints, found " + std::to_string(full.nv()));
   ModelBuilder<double> builder(full.linkName(0));
   for (int i = 1; i <= 7; ++i) {
     if (full.parent(i) != i - 1) throw std::runtime_error(path + ": the first 7 joints are not a chain");
@@ -124,7 +124,7 @@ Model<double> pandaArmFromUrdf(const std::string& path) {
 // The synthetic rotors described above, on a 7-joint Panda arm.
 Model<double> withPandaRotors(const Model<double>& arm) {
   ModelBuilder<double> builder(arm.linkName(0));
-  for (int i = 1; i <= arm.dof(); ++i) {
+  for (int i = 1; i <= arm.jointCount(); ++i) {
     builder.addJoint(arm.jointType(i), arm.parent(i), arm.placement(i), arm.axis(i), arm.linkInertial(i),
                      arm.jointName(i), arm.linkName(i));
   }
@@ -212,7 +212,7 @@ RobotDescription describe(const Model<double>& model, const std::string& name) {
   RobotDescription out;
   out.name = name;
   out.gravity = model.gravity();
-  const int n = model.dof();
+  const int n = model.nv();
   for (int i = 1; i <= n; ++i) {
     Joint joint;
     joint.name = model.jointName(i);

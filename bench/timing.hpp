@@ -28,7 +28,7 @@ template <class Call> void timeLoop(benchmark::State& state, int dof, Call& call
 template <class Context, class Call>
 void registerTimed(const std::string& algorithm, const std::string& library, const std::string& variant,
                    const RobotDescription& robot, std::shared_ptr<Context> context, Call call) {
-  const int dof = robot.dof();
+  const int dof = robot.nv();
   benchmark::RegisterBenchmark(benchName(algorithm, library, variant, robot.name).c_str(),
                                [context, call, dof](benchmark::State& state) mutable {
                                  auto bound = [&] { call(*context); };

@@ -71,7 +71,7 @@ inline bool checkUrdf(const std::string& xml) {
     throw Finding(strict_loads ? "strict loading accepts a document that warns" : "strict loading refuses a document "
                                                                                    "that loads without a warning");
   }
-  const int n = model->dof();
+  const int n = model->nv();
   Data<double> data(*model);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n), one = Eigen::VectorXd::Ones(n);
   for (const RotorModel mode : {RotorModel::Complete, RotorModel::Approximate, RotorModel::Rigid}) {

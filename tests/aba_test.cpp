@@ -94,7 +94,7 @@ double expectRoundTrip(double foreign_mount, double prismatic, geardyn_test::Rot
     const VectorXd tau = geardyn::rnea(model, data, c.q, c.dq, ddq, rotor_model);
     worst = std::max(worst, relativeError(tau, c.tau));
     EXPECT_LT(relativeError(tau, c.tau), kTolerance)
-        << "model " << index << " (n = " << model.dof() << ", mode " << int(mode) << ")\n rnea(aba): "
+        << "model " << index << " (n = " << model.nv() << ", mode " << int(mode) << ")\n rnea(aba): "
         << tau.transpose() << "\n tau:       " << c.tau.transpose();
     ++count;
   }
@@ -123,7 +123,7 @@ TEST(Aba, EqualsLagrangeForwardDynamics) {
     const Case c = randomCase(index, 0.0);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
-    const VectorXd zero = VectorXd::Zero(model.dof());
+    const VectorXd zero = VectorXd::Zero(model.nv());
     VectorXd by_mode[3];
     for (const RefMode mode : kModes) {
       const MatrixXd B = geardyn_test::massMatrix(c.robot, c.q, mode);
@@ -132,12 +132,12 @@ TEST(Aba, EqualsLagrangeForwardDynamics) {
       const VectorXd ddq = geardyn::aba(model, data, c.q, c.dq, c.tau, geardyn_test::toRotorModel(mode));
       worst = std::max(worst, relativeError(ddq, expected));
       EXPECT_LT(relativeError(ddq, expected), kTolerance)
-          << "model " << index << " (n = " << model.dof() << ", mode " << int(mode) << ")\n aba:      "
+          << "model " << index << " (n = " << model.nv() << ", mode " << int(mode) << ")\n aba:      "
           << ddq.transpose() << "\n Lagrange: " << expected.transpose();
       by_mode[int(mode)] = ddq;
     }
     coupled += relativeError(by_mode[int(RefMode::Complete)], by_mode[int(RefMode::Approximate)]) > 1e-6;
-    for (int i = 1; i <= model.dof(); ++i) {
+    for (int i = 1; i <= model.jointCount(); ++i) {
       const auto& joint = c.robot.joints[i - 1];
       prismatic += joint.prismatic;
       trees += joint.parent != i - 1;
@@ -159,7 +159,7 @@ TEST(Aba, EqualsTheMassMatrixPaths) {
     const Case c = randomCase(index, 0.5);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
-    const VectorXd zero = VectorXd::Zero(model.dof());
+    const VectorXd zero = VectorXd::Zero(model.nv());
     for (const RefMode mode : kModes) {
       const RotorModel rotor_model = geardyn_test::toRotorModel(mode);
       const MatrixXd B = geardyn_test::massMatrixByRnea(model, c.q, rotor_model);
@@ -180,7 +180,7 @@ TEST(Aba, InvertsRneaWithExternalWrenches) {
     geardyn::Data<double> data(model);
     std::mt19937 rng(300 + index);
     const geardyn::Wrenches<double> wrenches = Eigen::MatrixXd::NullaryExpr(
-        6, model.dof(), [&] { return std::uniform_real_distribution<double>(-5.0, 5.0)(rng); });
+        6, model.nv(), [&] { return std::uniform_real_distribution<double>(-5.0, 5.0)(rng); });
     for (const RefMode mode : kModes) {
       const RotorModel rotor_model = geardyn_test::toRotorModel(mode);
       const VectorXd ddq = geardyn::aba(model, data, c.q, c.dq, c.tau, wrenches, rotor_model);
@@ -213,7 +213,7 @@ TEST(Aba, RotorsOnAnyLink) {
     }
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
-    const VectorXd zero = VectorXd::Zero(model.dof());
+    const VectorXd zero = VectorXd::Zero(model.nv());
     for (const RefMode mode : kModes) {
       const RotorModel rotor_model = geardyn_test::toRotorModel(mode);
       const VectorXd ddq = geardyn::aba(model, data, c.q, c.dq, c.tau, rotor_model);
@@ -224,7 +224,7 @@ TEST(Aba, RotorsOnAnyLink) {
       const VectorXd expected = B.llt().solve(c.tau - h);
       worst = std::max(worst, relativeError(ddq, expected));
       EXPECT_LT(relativeError(ddq, expected), kTolerance)
-          << "model " << index << " (n = " << model.dof() << ", mode " << int(mode) << ")\n aba:      "
+          << "model " << index << " (n = " << model.nv() << ", mode " << int(mode) << ")\n aba:      "
           << ddq.transpose() << "\n Lagrange: " << expected.transpose();
     }
   }

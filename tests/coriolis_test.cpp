@@ -81,7 +81,7 @@ void expectMatchesReference(geardyn_test::RotorBodies bodies, RefMode mode, cons
 
     // The Christoffel-symbol C itself (eq 17), entry by entry.
     const double christoffel = relativeError(C, expected);
-    EXPECT_LT(christoffel, kRelativeTolerance) << label << " model " << index << " (n = " << model.dof()
+    EXPECT_LT(christoffel, kRelativeTolerance) << label << " model " << index << " (n = " << model.nv()
                                                << ")\n geardyn:\n" << C << "\n Lagrange:\n" << expected;
     // C q̇ = rnea(q, q̇, 0) − g(q): the velocity terms of Newton–Euler.
     const VectorXd rnea_terms = geardyn_test::velocityTermsByRnea(model, c.q, c.dq, rotor_model);
@@ -98,7 +98,7 @@ void expectMatchesReference(geardyn_test::RotorBodies bodies, RefMode mode, cons
     // The rotor coupling is far above the tolerance, so the comparison tells the modes apart.
     const RefMode other = mode == RefMode::Complete ? RefMode::Approximate : RefMode::Complete;
     coupled += relativeError(geardyn_test::coriolisMatrix(c.robot, c.q, c.dq, other), expected) > 1e-6;
-    for (int i = 1; i <= model.dof(); ++i) {
+    for (int i = 1; i <= model.jointCount(); ++i) {
       const auto& joint = c.robot.joints[i - 1];
       rotors_off_parent += joint.has_rotor && joint.rotor_mount >= 0 && joint.rotor_mount != joint.parent;
       // A rotor on link i or below it: joint i moves the rotor's own mount.
@@ -222,8 +222,8 @@ TEST(Coriolis, MatrixIsLinearInVelocityAndSymmetricInItsTwoArguments) {
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     std::mt19937 rng(900 + index);
-    const VectorXd u = geardyn_test::randomVector(rng, model.dof(), 2.0);
-    const VectorXd w = geardyn_test::randomVector(rng, model.dof(), 2.0);
+    const VectorXd u = geardyn_test::randomVector(rng, model.nv(), 2.0);
+    const VectorXd w = geardyn_test::randomVector(rng, model.nv(), 2.0);
     const VectorXd Cu_w = geardyn::coriolisMatrix(model, data, c.q, u) * w;
     const VectorXd Cw_u = geardyn::coriolisMatrix(model, data, c.q, w) * u;
     EXPECT_LT(relativeError(Cu_w, Cw_u), 1e-12) << "model " << index;
@@ -240,8 +240,8 @@ TEST(Coriolis, ReturnsDataCoriolis) {
   geardyn::Data<double> data(model);
   const Eigen::MatrixXd& C = geardyn::coriolisMatrix(model, data, c.q, c.dq);
   EXPECT_EQ(&C, &data.coriolis);
-  EXPECT_EQ(C.rows(), model.dof());
-  EXPECT_EQ(C.cols(), model.dof());
+  EXPECT_EQ(C.rows(), model.nv());
+  EXPECT_EQ(C.cols(), model.nv());
   // A second call overwrites, it does not accumulate.
   const MatrixXd first = C;
   geardyn::coriolisMatrix(model, data, c.q, c.dq);
@@ -252,14 +252,14 @@ TEST(Coriolis, ZeroVelocityGivesZero) {
   const Case c = randomCase(4);
   const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
   geardyn::Data<double> data(model);
-  const VectorXd zero = VectorXd::Zero(model.dof());
+  const VectorXd zero = VectorXd::Zero(model.nv());
   EXPECT_EQ(geardyn::coriolisMatrix(model, data, c.q, zero).cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(Coriolis, SizeErrorsNameTheArgument) {
   const Case c = randomCase(6);
   const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
-  const int n = model.dof();
+  const int n = model.nv();
   geardyn::Data<double> data(model);
   const auto message = [&](auto&& call) {
     try {

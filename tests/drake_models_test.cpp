@@ -99,7 +99,7 @@ TEST(DrakeModels, LoadWithoutWarningAndWithDrakesRotors) {
     geardyn::urdf::LoadReport report;
     const geardyn::Model<double> model = geardyn::urdf::loadFile(path, {}, &report);
     EXPECT_TRUE(report.warnings.empty()) << report.warnings.size() << " warnings:" << warningsText(report);
-    ASSERT_EQ(model.dof(), 7);
+    ASSERT_EQ(model.nv(), 7);
     for (const DrakeRotor& expected : drake.rotors) {
       SCOPED_TRACE(expected.joint);
       const int i = model.jointIndex(expected.joint);
@@ -127,7 +127,7 @@ TEST(DrakeModels, ApproximateModelAddsReflectedInertia) {
     SCOPED_TRACE(drake.file);
     geardyn::urdf::LoadReport report;
     const geardyn::Model<double> model = geardyn::urdf::loadFile(fixture(drake.file), {}, &report);
-    ASSERT_EQ(model.dof(), 7);
+    ASSERT_EQ(model.nv(), 7);
     Eigen::VectorXd q(7), dq(7), ddq(7), reflected(7);
     for (int k = 0; k < 7; ++k) {
       q[k] = 2.0 * unit(random);

@@ -125,8 +125,8 @@ TEST(Dynamics, ApproximateDiffersFromCompleteByTheCouplingAndIsRigidPlusArmature
     const MatrixXd complete = geardyn::massMatrix(model, data, c.q, RotorModel::Complete);
     const MatrixXd approximate = geardyn::massMatrix(model, data, c.q, RotorModel::Approximate);
     const MatrixXd rigid = geardyn::massMatrix(model, data, c.q, RotorModel::Rigid);
-    VectorXd armature = VectorXd::Zero(model.dof());
-    for (int i = 1; i <= model.dof(); ++i) {
+    VectorXd armature = VectorXd::Zero(model.nv());
+    for (int i = 1; i <= model.jointCount(); ++i) {
       if (const auto& rotor = model.rotor(i)) armature[i - 1] = rotor->gear_ratio * rotor->gear_ratio * rotor->axial_inertia;
     }
     const double scale = complete.cwiseAbs().maxCoeff();
@@ -142,7 +142,7 @@ TEST(Dynamics, ApproximateDiffersFromCompleteByTheCouplingAndIsRigidPlusArmature
 TEST(Dynamics, SizesAreChecked) {
   const auto model = geardyn_test::toModel(randomCase(3).robot);
   geardyn::Data<double> data(model);
-  const VectorXd bad = VectorXd::Zero(model.dof() + 1), good = VectorXd::Zero(model.dof());
+  const VectorXd bad = VectorXd::Zero(model.nv() + 1), good = VectorXd::Zero(model.nv());
   EXPECT_THROW(geardyn::massMatrix(model, data, bad), std::invalid_argument);
   EXPECT_THROW(geardyn::forwardDynamics(model, data, good, good, bad), std::invalid_argument);
   EXPECT_THROW(geardyn::kineticEnergy(model, data, good, bad), std::invalid_argument);

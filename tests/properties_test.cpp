@@ -71,8 +71,8 @@ TEST(Limits, ApproximateIsRigidPlusReflectedInertiaOnTheDiagonal) {
   for (int index = 0; index < 40; ++index) {
     const Case c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
-    VectorXd reflected = VectorXd::Zero(model.dof());
-    for (int i = 0; i < model.dof(); ++i) {
+    VectorXd reflected = VectorXd::Zero(model.nv());
+    for (int i = 0; i < model.nv(); ++i) {
       const auto& joint = c.robot.joints[i];
       if (joint.has_rotor) reflected[i] = joint.gear_ratio * joint.gear_ratio * joint.rotor_axial * c.ddq[i];
     }

@@ -59,8 +59,8 @@ bool isAncestorOrSelf(const geardyn::Model<double>& model, int a, int b) {
 // A physical random π for `model`: masses 0.5..5 kg, centres within 0.3 m, inertias from
 // random principal moments, I_m 1e-5..1e-3 for the joints that have a rotor.
 VectorXd randomPhysicalParameters(const geardyn::Model<double>& model, std::mt19937& rng) {
-  VectorXd pi(kP * model.dof());
-  for (int i = 1; i <= model.dof(); ++i) {
+  VectorXd pi(kP * model.nv());
+  for (int i = 1; i <= model.jointCount(); ++i) {
     const double m = geardyn_test::detail::uniform(rng, 0.5, 5.0);
     const Eigen::Vector3d c = geardyn_test::detail::randomOffset(rng, 0.0, 0.3);
     const Eigen::Matrix3d I = geardyn_test::detail::randomInertia(rng, m) +
@@ -84,8 +84,8 @@ TEST(Regressor, TimesParametersEqualsLagrange) {
       for (RefMode mode : kModes) {
         const VectorXd expected = geardyn_test::inverseDynamics(c.robot, c.q, c.dq, c.ddq, mode);
         const MatrixXd& Y = geardyn::regressor(model, data, c.q, c.dq, c.ddq, geardyn_test::toRotorModel(mode));
-        ASSERT_EQ(Y.rows(), model.dof());
-        ASSERT_EQ(Y.cols(), kP * model.dof());
+        ASSERT_EQ(Y.rows(), model.nv());
+        ASSERT_EQ(Y.cols(), kP * model.nv());
         EXPECT_LT(relativeError(Y * pi, expected), 1e-9) << "model " << index << " mode " << int(mode);
       }
     }
@@ -98,9 +98,9 @@ TEST(Regressor, EveryColumnIsDeterminedByModelsSharingTheKinematics) {
   for (int index = 0; index < 24; ++index) {
     const Case c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
-    const int p = kP * model.dof();
+    const int p = kP * model.nv();
     std::mt19937 rng(31 + index);
-    MatrixXd parameters(p, p + 5), torques(model.dof(), p + 5);
+    MatrixXd parameters(p, p + 5), torques(model.nv(), p + 5);
     for (int k = 0; k < p + 5; ++k) {
       parameters.col(k) = randomPhysicalParameters(model, rng);
       const geardyn::Model<double> variant = geardyn::withParameters(model, VectorXd(parameters.col(k)));
@@ -109,7 +109,7 @@ TEST(Regressor, EveryColumnIsDeterminedByModelsSharingTheKinematics) {
     }
     // Columns of joints without a rotor have no I_m to vary: rank p minus their number.
     int rotorless = 0;
-    for (int i = 1; i <= model.dof(); ++i) rotorless += !model.rotor(i);
+    for (int i = 1; i <= model.jointCount(); ++i) rotorless += !model.rotor(i);
     EXPECT_EQ(Eigen::FullPivLU<MatrixXd>(parameters).rank(), p - rotorless) << "model " << index;
     geardyn::Data<double> data(model);
     const MatrixXd& Y = geardyn::regressor(model, data, c.q, c.dq, c.ddq);
@@ -127,7 +127,7 @@ TEST(Regressor, ZeroBlocksAreExactlyZero) {
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const MatrixXd& Y = geardyn::regressor(model, data, c.q, c.dq, c.ddq);
-    const int n = model.dof();
+    const int n = model.nv();
     const bool standard_chain = index % 4 == 0;  // a chain (even index), rotors on parents
     for (int i = 1; i <= n; ++i) {
       const auto& rotor = model.rotor(i);
@@ -221,7 +221,7 @@ TEST(Parameters, NonPhysicalParametersAreRefusedByName) {
 TEST(Regressor, SizesAreChecked) {
   const geardyn::Model<double> model = geardyn_test::toModel(randomCase(3).robot);
   geardyn::Data<double> data(model);
-  const VectorXd ok = VectorXd::Zero(model.dof()), wrong = VectorXd::Zero(model.dof() + 1);
+  const VectorXd ok = VectorXd::Zero(model.nv()), wrong = VectorXd::Zero(model.nv() + 1);
   expectThrowsWith([&] { geardyn::regressor(model, data, wrong, ok, ok); }, "regressor: q has size");
   expectThrowsWith([&] { geardyn::regressor(model, data, ok, ok, wrong); }, "regressor: ddq has size");
 }
@@ -241,7 +241,7 @@ TEST(BaseParameters, ReproduceTheRegressorAndCountTheRank) {
       EXPECT_EQ(MatrixXd(base.K(Eigen::all, base.independent)), MatrixXd::Identity(base.count(), base.count()));
       geardyn::Data<double> data(model);
       std::mt19937 rng(100 + index);
-      const int n = model.dof(), states = 40;
+      const int n = model.nv(), states = 40;
       MatrixXd stacked(n * states, kP * n);
       for (int s = 0; s < states; ++s) {
         const VectorXd q = geardyn_test::randomVector(rng, n, 3.0), dq = geardyn_test::randomVector(rng, n, 2.0),
@@ -311,7 +311,7 @@ std::vector<geardyn::Sample<double>> simulatedSamples(const geardyn::Model<doubl
   geardyn::Data<double> data(model);
   std::normal_distribution<double> gaussian(0.0, 1.0);
   std::vector<geardyn::Sample<double>> samples;
-  const int n = model.dof();
+  const int n = model.nv();
   for (int s = 0; s < count; ++s) {
     geardyn::Sample<double> sample;
     sample.q = geardyn_test::randomVector(rng, n, 3.0);
@@ -330,7 +330,7 @@ TEST(Identification, RecoversTheBaseParametersWithinTheirStandardDeviations) {
   for (int index = 0; index < 12; ++index) {
     const Case c = randomCase(index * 5 + 2);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
-    const int n = model.dof();
+    const int n = model.nv();
     const auto base = geardyn::baseParameters(model);
     const VectorXd truth = base.K * geardyn::parameters(model);
     std::mt19937 rng(200 + index);
@@ -363,13 +363,13 @@ TEST(Identification, BadInputIsRefusedByName) {
   const geardyn::Model<double> model = geardyn_test::toModel(randomCase(4).robot);
   const auto base = geardyn::baseParameters(model);
   std::mt19937 rng(1);
-  auto samples = simulatedSamples(model, 100, VectorXd::Zero(model.dof()), rng);
+  auto samples = simulatedSamples(model, 100, VectorXd::Zero(model.nv()), rng);
   expectThrowsWith([&] { geardyn::identify(model, base, std::vector<geardyn::Sample<double>>(samples.begin(), samples.begin() + 1)); },
                    "more than the");
   samples[7].tau = VectorXd::Zero(2);
   expectThrowsWith([&] { geardyn::identify(model, base, samples); }, "sample 7: tau has size 2x1");
   // A robot standing still excites no inertia.
-  auto still = simulatedSamples(model, 100, VectorXd::Zero(model.dof()), rng);
+  auto still = simulatedSamples(model, 100, VectorXd::Zero(model.nv()), rng);
   for (auto& sample : still) {
     sample.q.setZero();
     sample.dq.setZero();

@@ -54,12 +54,12 @@ void expectMatchesReference(geardyn_test::RotorBodies bodies, RefMode mode) {
     const Eigen::VectorXd expected = geardyn_test::inverseDynamics(c.robot, c.q, c.dq, c.ddq, mode);
     const Eigen::VectorXd tau = geardyn::rnea(model, data, c.q, c.dq, c.ddq, geardyn_test::toRotorModel(mode));
     EXPECT_LT(relativeError(tau, expected), kRelativeTolerance)
-        << "model " << index << " (n = " << model.dof() << ")\n geardyn: " << tau.transpose()
+        << "model " << index << " (n = " << model.nv() << ")\n geardyn: " << tau.transpose()
         << "\n Lagrange: " << expected.transpose();
     // The rotor coupling is far above the tolerance, so the comparison can tell the modes apart.
     const RefMode other = mode == RefMode::Complete ? RefMode::Approximate : RefMode::Complete;
     coupled += relativeError(geardyn_test::inverseDynamics(c.robot, c.q, c.dq, c.ddq, other), expected) > 1e-6;
-    for (int i = 1; i <= model.dof(); ++i) {
+    for (int i = 1; i <= model.jointCount(); ++i) {
       const auto& joint = c.robot.joints[i - 1];
       rotors_off_parent += joint.has_rotor && joint.rotor_mount >= 0 && joint.rotor_mount != joint.parent;
       prismatic += joint.prismatic;
@@ -94,7 +94,7 @@ TEST(RneaReference, GravityAloneEqualsReferenceGravityVector) {
     const Case c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.dof());
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv());
     EXPECT_LT(relativeError(geardyn::rnea(model, data, c.q, zero, zero), geardyn_test::gravityVector(c.robot, c.q)),
               kRelativeTolerance);
   }
@@ -108,7 +108,7 @@ TEST(RneaReference, ExternalWrenchesEnterByVirtualWork) {
     const Case c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
-    const int n = model.dof();
+    const int n = model.nv();
     std::mt19937 rng(77 + index);
     const geardyn::Wrenches<double> wrenches = Eigen::MatrixXd::NullaryExpr(
         6, n, [&] { return std::uniform_real_distribution<double>(-5.0, 5.0)(rng); });

@@ -76,7 +76,7 @@ template <class Derived> bool bitIdentical(const Eigen::DenseBase<Derived>& a, c
 // starting at another state (so that different states are in flight together and each
 // Data has another history), and compares every result with the single-threaded one.
 void expectSameAsSingleThreaded(const geardyn::Model<double>& model) {
-  const std::vector<State> all = states(model.dof());
+  const std::vector<State> all = states(model.nv());
 
   std::vector<Results> expected;
   {
@@ -134,7 +134,7 @@ TEST(Threads, RandomTreeWithRotorsSharedByFourThreads) {
 #ifdef GEARDYN_PUMA_URDF
 TEST(Threads, BundledPumaSharedByFourThreads) {
   const geardyn::Model<double> model = geardyn::urdf::loadFile(GEARDYN_PUMA_URDF);
-  ASSERT_EQ(model.dof(), 6);
+  ASSERT_EQ(model.nv(), 6);
   expectSameAsSingleThreaded(model);
 }
 #endif

@@ -226,7 +226,7 @@ geardyn::Model<double> treeByHand() {
 TEST(Urdf, TreeEqualsTheSameRobotBuiltInCode) {
   const auto loaded = geardyn::urdf::loadString(kTree);
   const auto by_hand = treeByHand();
-  ASSERT_EQ(loaded.dof(), 4);
+  ASSERT_EQ(loaded.nv(), 4);
   geardyn::Data<double> data_loaded(loaded), data_by_hand(by_hand);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uniform(-2.0, 2.0);
@@ -274,7 +274,7 @@ TEST(Urdf, BundledElbowEqualsItsDenavitHartenbergDescription) {
   builder.setRotor(3, rotor(-53.71, Vector3d(-0.1, 0, 0), Vector3d::UnitX()));
   const auto dh = builder.build();
   const auto loaded = geardyn::urdf::loadFile(GEARDYN_SOURCE_DIR "/examples/models/elbow.urdf");
-  ASSERT_EQ(loaded.dof(), 3);
+  ASSERT_EQ(loaded.nv(), 3);
   geardyn::Data<double> data_dh(dh), data_loaded(loaded);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> uniform(-3.0, 3.0);
@@ -346,7 +346,7 @@ TEST(Urdf, TagFormsAndDefaults) {
 TEST(Urdf, NoTransmissionMeansNoRotorAndGearRatioAloneMeansOne) {
   const std::string without = std::regex_replace(std::string(kTree), std::regex("<transmission[\\s\\S]*</transmission>"), "");
   const auto model = geardyn::urdf::loadString(without);
-  for (int i = 1; i <= model.dof(); ++i) EXPECT_FALSE(model.rotor(i).has_value());
+  for (int i = 1; i <= model.jointCount(); ++i) EXPECT_FALSE(model.rotor(i).has_value());
   const std::string only_inertia = std::regex_replace(
       without, std::regex("</robot>"),
       "<transmission name=\"t\"><joint name=\"wrist\"/><actuator name=\"m\"><drake:rotor_inertia value=\"1e-4\"/>"
@@ -361,7 +361,7 @@ TEST(Urdf, FileAndStringAgree) {
   std::ofstream(path) << kTree;
   const auto from_file = geardyn::urdf::loadFile(path);
   const auto from_string = geardyn::urdf::loadString(kTree);
-  EXPECT_EQ(from_file.dof(), from_string.dof());
+  EXPECT_EQ(from_file.nv(), from_string.nv());
   EXPECT_EQ(from_file.augmentedLink(2).inertia_origin, from_string.augmentedLink(2).inertia_origin);
 }
 
@@ -487,16 +487,16 @@ TEST(UrdfRandom, LoadedModelsEqualTheLagrangeOracle) {
     geardyn::urdf::LoadReport report;
     const geardyn::Model<double> model = geardyn::urdf::loadString(xml, "random.urdf", {}, &report);
     EXPECT_TRUE(report.warnings.empty()) << report.warnings.front().text();
-    ASSERT_EQ(model.dof(), options.dof);
+    ASSERT_EQ(model.nv(), options.dof);
     // The loader numbers a tree's joints depth first, the reference in its own order:
     // geardyn joint k is the reference's joint order[k], matched by name.
-    Eigen::PermutationMatrix<Eigen::Dynamic> to_geardyn(model.dof());
-    for (int k = 1; k <= model.dof(); ++k) to_geardyn.indices()[std::stoi(model.jointName(k).substr(5)) - 1] = k - 1;
+    Eigen::PermutationMatrix<Eigen::Dynamic> to_geardyn(model.nv());
+    for (int k = 1; k <= model.jointCount(); ++k) to_geardyn.indices()[std::stoi(model.jointName(k).substr(5)) - 1] = k - 1;
     geardyn::Data<double> data(model);
     for (int sample = 0; sample < 3; ++sample) {
-      const Eigen::VectorXd q = geardyn_test::randomVector(rng, model.dof(), 2.0);
-      const Eigen::VectorXd dq = geardyn_test::randomVector(rng, model.dof(), 2.0);
-      const Eigen::VectorXd ddq = geardyn_test::randomVector(rng, model.dof(), 2.0);
+      const Eigen::VectorXd q = geardyn_test::randomVector(rng, model.nv(), 2.0);
+      const Eigen::VectorXd dq = geardyn_test::randomVector(rng, model.nv(), 2.0);
+      const Eigen::VectorXd ddq = geardyn_test::randomVector(rng, model.nv(), 2.0);
       const Eigen::VectorXd gq = to_geardyn * q, gdq = to_geardyn * dq, gddq = to_geardyn * ddq;
       const std::pair<geardyn::RotorModel, geardyn_test::RefMode> modes[] = {
           {geardyn::RotorModel::Complete, geardyn_test::RefMode::Complete},
@@ -705,7 +705,7 @@ TEST(UrdfWarnings, MimicJointsLoadAsIndependentJoints) {
   const std::string xml = edited("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 0\"/><mimic joint=\"shoulder\" multiplier=\"2\"/>");
   expectWarning(xml, "<mimic", "joint 'wrist' mimics joint 'shoulder': it is loaded as an independent joint (as "
                                "Pinocchio does by default)");
-  EXPECT_EQ(geardyn::urdf::loadString(xml, "robot.urdf", {}, nullptr).dof(), 4);
+  EXPECT_EQ(geardyn::urdf::loadString(xml, "robot.urdf", {}, nullptr).nv(), 4);
 }
 
 TEST(UrdfWarnings, TransmissionsThatChangeNoTorqueAreIgnored) {

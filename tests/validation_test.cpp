@@ -62,7 +62,7 @@ void expectJointRejected(JointType type, int parent, const Placement<double>& pl
                          const Inertial<double>& inertial, const std::string& expected) {
   ModelBuilder<double> builder = twoJoints();
   expectThrowsWith([&] { builder.addJoint(type, parent, placement, axis, inertial, "wrist", "hand"); }, expected);
-  EXPECT_EQ(builder.dof(), 2) << "a rejected joint must leave the builder unchanged";
+  EXPECT_EQ(builder.jointCount(), 2) << "a rejected joint must leave the builder unchanged";
 }
 
 void expectRotorRejected(const Rotor<double>& rotor, const std::string& expected) {
@@ -75,7 +75,7 @@ TEST(Validation, ValidDescriptionBuilds) {
   ModelBuilder<double> builder = twoJoints();
   builder.setRotor(2, validRotor());
   const auto model = builder.build();
-  EXPECT_EQ(model.dof(), 2);
+  EXPECT_EQ(model.nv(), 2);
   EXPECT_EQ(model.jointIndex("elbow"), 2);
   EXPECT_EQ(model.linkIndex("forearm"), 2);
   EXPECT_EQ(model.linkName(0), "base");
@@ -100,7 +100,7 @@ TEST(Validation, DHParametersMustBeFinite) {
   builder.addDHJoint(JointType::Revolute, {0.0, M_PI / 2, 0.0, 0.0}, validInertial());
   expectThrowsWith([&] { builder.addDHJoint(JointType::Revolute, {kNaN, 0.0, 0.0, 0.0}, validInertial(), "elbow"); },
                    "joint 2 ('elbow'): DH parameters are not finite");
-  EXPECT_EQ(builder.dof(), 1);
+  EXPECT_EQ(builder.jointCount(), 1);
 }
 
 TEST(Validation, PlacementMustBeFiniteRotation) {
@@ -154,7 +154,7 @@ TEST(Validation, PointMassesRodsAndMasslessLinksAreAccepted) {
   Inertial<double> round_off = validInertial();  // the triangle inequality violated by 1e-12 of I_max
   round_off.inertia = Vector3d(0.02, 0.03, 0.05 + 5e-14).asDiagonal();
   builder.addJoint(JointType::Revolute, 5, Placement<double>(), Vector3d::UnitZ(), round_off);
-  EXPECT_EQ(builder.build().dof(), 6);
+  EXPECT_EQ(builder.build().nv(), 6);
 }
 
 TEST(Validation, UnrealisableInertiasOnlyWhenAsked) {
@@ -247,7 +247,7 @@ TEST(Validation, RneaNamesTheMismatchedArgument) {
   const auto bigger = three.build();
   geardyn::Data<double> other(bigger);
   expectThrowsWith([&] { geardyn::rnea(model, other, good, good, good); },
-                   "rnea: data was made for a model with 3 joints, this model has 2");
+                   "rnea: data was made for a model with 3 joints (nq 3, nv 3), this model has 2 (nq 2, nv 2)");
 }
 
 TEST(Validation, LimitsMustBeOrderedAndNonNegative) {

@@ -93,7 +93,7 @@ struct FourierTrajectory {
 /// stays within half its range around the middle of its limits (and within ±1.2 rad or
 /// m), and its speed within half its velocity limit (2 rad/s or m/s without limits).
 FourierTrajectory excitingTrajectory(const Model& model, double frequency, unsigned seed, int samples) {
-  const int n = model.dof();
+  const int n = model.nv();
   Draws draws(seed);
   FourierTrajectory trajectory{2 * M_PI * frequency, VectorXd::Zero(n), MatrixXd(n, kHarmonics),
                                MatrixXd(n, kHarmonics)};
@@ -130,7 +130,7 @@ FourierTrajectory excitingTrajectory(const Model& model, double frequency, unsig
 /// One period of the trajectory at kRate, with the complete model's torques (no noise).
 Samples sampleTrajectory(const Model& model, geardyn::Data<double>& data, const FourierTrajectory& trajectory,
                          double frequency) {
-  const int n = model.dof(), count = static_cast<int>(std::lround(kRate / frequency));
+  const int n = model.nv(), count = static_cast<int>(std::lround(kRate / frequency));
   Samples samples(count, {VectorXd(n), VectorXd(n), VectorXd(n), VectorXd(n)});
   for (int k = 0; k < count; ++k) {
     geardyn::Sample<double>& sample = samples[k];
@@ -269,7 +269,7 @@ int main(int argc, char** argv) {
   try {
     const Model model = geardyn::urdf::loadFile(model_path);
     geardyn::Data<double> data(model);
-    const int n = model.dof();
+    const int n = model.nv();
 
     // The identification data: the exciting trajectory, complete-model torques plus noise.
     const FourierTrajectory exciting =

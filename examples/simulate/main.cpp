@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     }
   }();
   geardyn::Data<double> data(model);
-  const int n = model.dof();
+  const int n = model.nv();
 
   // Released from rest with the arm stretched out, every joint a little off zero.
   VectorXd q0(n);

@@ -6,7 +6,11 @@
 
 #include "geardyn/data.hpp"
 #include "geardyn/model.hpp"
+#include "geardyn/kinematics.hpp"
 #include "geardyn/rnea.hpp"
+#include "geardyn/spatial.hpp"
+
+#include <Eigen/Cholesky>
 
 #include <stdexcept>
 #include <string>
@@ -15,85 +19,8 @@ namespace geardyn {
 namespace detail {
 namespace articulated {
 
-// Spatial algebra, docs/aba.md §1. Every 6-vector is [linear; angular] (Pinocchio's
-// order, the order of Wrenches): a motion [v; ω] with v the velocity of the frame's
-// origin, a force [f; n] with n the moment about the frame's origin. Link i's
-// quantities are in frame i.
-template <class Scalar> using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
-template <class Scalar> using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
-
-/// m × n, the spatial cross product of two motions (A2).
-template <class Scalar> Vector6<Scalar> crossMotion(const Vector6<Scalar>& m, const Vector6<Scalar>& n) {
-  Vector6<Scalar> out;
-  out.template head<3>() = m.template tail<3>().cross(n.template head<3>()) + m.template head<3>().cross(n.template tail<3>());
-  out.template tail<3>() = m.template tail<3>().cross(n.template tail<3>());
-  return out;
-}
-
-/// m ×* f, the spatial cross product of a motion and a force (A2).
-template <class Scalar> Vector6<Scalar> crossForce(const Vector6<Scalar>& m, const Vector6<Scalar>& f) {
-  Vector6<Scalar> out;
-  out.template head<3>() = m.template tail<3>().cross(f.template head<3>());
-  out.template tail<3>() = m.template tail<3>().cross(f.template tail<3>()) + m.template head<3>().cross(f.template head<3>());
-  return out;
-}
-
-/// ⁱX_λ m: a motion of the parent, in the parent's frame, seen at frame i (A3). R, r:
-/// orientation and origin of frame i in the parent's frame.
-template <class Scalar>
-Vector6<Scalar> motionToChild(const Matrix3<Scalar>& R, const Vector3<Scalar>& r, const Vector6<Scalar>& m) {
-  Vector6<Scalar> out;
-  out.template head<3>().noalias() = R.transpose() * (m.template head<3>() - r.cross(m.template tail<3>()));
-  out.template tail<3>().noalias() = R.transpose() * m.template tail<3>();
-  return out;
-}
-
-/// λX*_i f: a force on link i, in frame i, seen at the parent's frame (A3).
-template <class Scalar>
-Vector6<Scalar> forceToParent(const Matrix3<Scalar>& R, const Vector3<Scalar>& r, const Vector6<Scalar>& f) {
-  Vector6<Scalar> out;
-  out.template head<3>().noalias() = R * f.template head<3>();
-  out.template tail<3>() = R * f.template tail<3>() + r.cross(out.template head<3>());
-  return out;
-}
-
-/// parent += λX*_i I ⁱX_λ: an inertia of frame i carried to the parent's frame (A3), by
-/// 3×3 blocks [A B; Bᵀ C] rotated, then shifted by r (S = S(r)):
-/// [A, B − A S; Bᵀ + S A, C + S B + (S B)ᵀ − S A S].
-template <class Scalar>
-void addInertiaToParent(const Matrix3<Scalar>& R, const Vector3<Scalar>& r, const Matrix6<Scalar>& I,
-                        Matrix6<Scalar>& parent) {
-  const Matrix3<Scalar> A = R * I.template topLeftCorner<3, 3>() * R.transpose();
-  const Matrix3<Scalar> B = R * I.template topRightCorner<3, 3>() * R.transpose();
-  const Matrix3<Scalar> C = R * I.template bottomRightCorner<3, 3>() * R.transpose();
-  const Matrix3<Scalar> S = skew(r);
-  const Matrix3<Scalar> AS = A * S;
-  const Matrix3<Scalar> upper = B - AS;
-  const Matrix3<Scalar> SB = S * B;
-  parent.template topLeftCorner<3, 3>() += A;
-  parent.template topRightCorner<3, 3>() += upper;
-  parent.template bottomLeftCorner<3, 3>() += upper.transpose();
-  parent.template bottomRightCorner<3, 3>() += C + SB + SB.transpose() + AS.transpose() * S;  // −SAS = (AS)ᵀS
-}
-
-/// The spatial inertia of augmented link i about the origin of frame i (A4):
-/// [m 1, S(h)ᵀ; S(h), Î] with h = m p_C its first moment and Î its inertia about the origin.
-template <class Scalar> void rigidInertia(const JointRecord<Scalar>& joint, Matrix6<Scalar>& I) {
-  const Matrix3<Scalar> H = skew(joint.first_moment);
-  I.template topLeftCorner<3, 3>() = joint.mass * Matrix3<Scalar>::Identity();
-  I.template topRightCorner<3, 3>() = H.transpose();
-  I.template bottomLeftCorner<3, 3>() = H;
-  I.template bottomRightCorner<3, 3>() = joint.inertia_origin;
-}
-
-/// I v for the rigid inertia of (A4), without forming it: [m v − h × ω; h × v + Î ω].
-template <class Scalar> Vector6<Scalar> rigidMomentum(const JointRecord<Scalar>& joint, const Vector6<Scalar>& v) {
-  const Vector3<Scalar>& h = joint.first_moment;
-  Vector6<Scalar> out;
-  out.template head<3>() = joint.mass * v.template head<3>() - h.cross(v.template tail<3>());
-  out.template tail<3>() = h.cross(v.template head<3>()) + joint.inertia_origin * v.template tail<3>();
-  return out;
-}
+// docs/aba.md §1: every 6-vector is [linear; angular] (spatial.hpp); link i's quantities
+// are in frame i.
 
 /// I S_i: the columns of I along joint i's axis (angular ones for a revolute joint).
 template <class Scalar>
@@ -105,39 +32,24 @@ Vector6<Scalar> inertiaTimesSubspace(const JointRecord<Scalar>& joint, const Mat
   return I.template middleCols<3>(offset) * joint.axis;
 }
 
-/// Joint i's motion subspace S_i in frame i (A5): [0; a] revolute, [a; 0] prismatic.
-template <class Scalar> Vector6<Scalar> motionSubspace(const JointRecord<Scalar>& joint) {
-  Vector6<Scalar> S = Vector6<Scalar>::Zero();
-  if (joint.type == JointType::Revolute) {
-    S.template tail<3>() = joint.axis;
-  } else {
-    S.template head<3>() = joint.axis;
-  }
-  return S;
-}
-
 }  // namespace articulated
 
 template <class Scalar, class Q, class V, class T>
-const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q,
-                           const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<T>& tau,
-                           const Wrenches<Scalar>* external, RotorModel rotor_model) {
-  using articulated::Matrix6;
-  using articulated::Vector6;
-  const int n = model.dof();
+const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q,
+                                         const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<T>& tau,
+                                         const Wrenches<Scalar>* external, RotorModel rotor_model) {
+  const int n = model.jointCount();
   checkData(model, data, "aba");
-  checkVector<Scalar>(q, n, "aba", "q");
-  checkVector<Scalar>(dq, n, "aba", "dq");
-  checkVector<Scalar>(tau, n, "aba", "tau");
-  if (external && external->cols() != n) {
-    throw std::invalid_argument("aba: external wrenches have " + std::to_string(external->cols()) +
-                                " columns, expected " + std::to_string(n) + " (one per link)");
-  }
+  checkConfiguration(model, q, "aba");
+  checkVector<Scalar>(dq, model.nv(), "aba", "dq");
+  checkVector<Scalar>(tau, model.nv(), "aba", "tau");
+  if (external) checkWrenches(model, *external, "aba");
   const auto& joints = model.jointRecords();
-  const auto& spins = model.carriedSpins();
+  const auto& rotors = model.rotorRecords();
   typename Data<Scalar>::AbaWorkspace& w = data.aba_workspace;
   for (int i = 1; i <= n; ++i) {
-    if (joints[i].parent != w.parents[i] || joints[i].rotor_mount != w.mounts[i]) {
+    const int mount = joints[i].rotor >= 0 ? rotors[joints[i].rotor].mount : -1;
+    if (joints[i].parent != w.parents[i] || mount != w.mounts[i]) {
       throw std::invalid_argument("aba: data was made for a model with another parent or rotor mount at joint " +
                                   std::to_string(i) + "; make a Data for this model");
     }
@@ -155,7 +67,7 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
     return Eigen::Map<MatrixX<Scalar>>(w.port_inertia.data() + w.square_begin[link], portCount(link), portCount(link));
   };
   const auto portBias = [&](int link) { return w.port_bias.segment(w.ports_begin[link], portCount(link)); };
-  const auto portAcceleration = [&](int slot) -> Scalar { return ddq[w.port_joint[w.ports[slot]] - 1]; };
+  const auto portAcceleration = [&](int slot) -> Scalar { return ddq[joints[w.port_joint[w.ports[slot]]].idx_v]; };
   // While the ports closing at a link are eliminated in slot order, slot h is gone
   // when k comes if it closes there too and precedes k.
   const auto goneBefore = [&](int link, int h, int k) { return h < k && w.closes_here[w.ports_begin[link] + h]; };
@@ -194,11 +106,12 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
       for (int h = 0; h < r; ++h) {
         if (h != k && !goneBefore(link, h, k)) residual += L(k, h) * portAcceleration(w.ports_begin[link] + h);
       }
-      ddq[w.port_joint[w.ports[w.ports_begin[link] + k]] - 1] = -residual / L(k, k);
+      ddq[joints[w.port_joint[w.ports[w.ports_begin[link] + k]]].idx_v] = -residual / L(k, k);
     }
   };
 
-  // The fixed base: at rest, gravity entering as the base acceleration a_0 = [−g_0; 0].
+  // The base (the world, with a floating base): at rest, gravity entering as its
+  // acceleration a_0 = [−g_0; 0].
   w.velocity[0].setZero();
   w.acceleration[0].setZero();
   w.acceleration[0].template head<3>() = -model.gravity();
@@ -212,23 +125,23 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
 
   // ---- Pass 1, forward, i = 1..n: velocities v_i, velocity-product accelerations c_i,
   // each augmented link's rigid inertia I_i and bias force p_i (A6–A8).
+  placeLinks(model, data, q, kLocal);
   for (int i = 1; i <= n; ++i) {
     const JointRecord<Scalar>& joint = joints[i];
-    const Scalar qd = dq[i - 1];
-    Matrix3<Scalar>& R = data.rotation[i];
-    Vector3<Scalar>& r = data.translation[i];
-    R = jointRotation(joint, Scalar(q[i - 1]));
-    r = jointTranslation(joint, Scalar(q[i - 1]));
+    const Matrix3<Scalar>& R = data.rotation[i];
+    const Vector3<Scalar>& r = data.translation[i];
 
-    const Vector6<Scalar> S = articulated::motionSubspace(joint);
+    // The joint's own motion S q̇_i: the whole twist for a free-flyer (S = 1).
+    const Vector6<Scalar> joint_motion = joint.type == JointType::FreeFlyer
+                                             ? Vector6<Scalar>(dq.template segment<6>(joint.idx_v))
+                                             : Vector6<Scalar>(localMotion(joint) * dq[joint.idx_v]);
     Vector6<Scalar>& v = w.velocity[i];
-    v = articulated::motionToChild(R, r, w.velocity[joint.parent]) + S * qd;  // (A6)
-    w.bias_acceleration[i] = articulated::crossMotion(v, Vector6<Scalar>(S * qd));
+    v = spatial::motionToChild(R, r, w.velocity[joint.parent]) + joint_motion;  // (A6)
+    w.bias_acceleration[i] = spatial::crossMotion<Scalar>(v, joint_motion);
 
-    Matrix6<Scalar>& I = w.inertia[i];
-    articulated::rigidInertia(joint, I);
+    w.inertia[i] = joint.body.matrix();
     Vector6<Scalar>& p = w.bias_force[i];
-    p = articulated::crossForce(v, articulated::rigidMomentum(joint, v));  // (A7)
+    p = spatial::crossForce<Scalar>(v, joint.body * v);  // (A7)
     if (ports) {
       coupling(i).setZero();
       portInertia(i).setZero();
@@ -236,13 +149,13 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
     }
     if (complete) {
       for (int k = joint.carried_begin; k < joint.carried_end; ++k) {
-        const CarriedSpin<Scalar>& spin = spins[k];
+        const RotorRecord<Scalar>& rotor = rotors[k];
         // The gyroscopic moment of rotor j spinning on link i: k_j I_m,j q̇_j ω_i × z_j (A8).
-        p.template tail<3>() += (spin.spin_inertia * dq[spin.joint - 1]) * v.template tail<3>().cross(spin.axis);
+        p.template tail<3>() += (rotor.spin_inertia * dq[rotor.idx_v]) * v.template tail<3>().cross(rotor.axis);
         // Rotor j off its joint's parent: its spin couples q̈_j to link i's angular
         // acceleration through port j, [0; k_j I_m,j z_j] in K (A12).
-        if (ports && w.joint_port[spin.joint] >= 0) {
-          coupling(i).col(w.mount_slot[spin.joint]).template tail<3>() += spin.spin_inertia * spin.axis;
+        if (ports && w.joint_port[rotor.joint] >= 0) {
+          coupling(i).col(w.mount_slot[rotor.joint]).template tail<3>() += rotor.spin_inertia * rotor.axis;
         }
       }
     }
@@ -258,6 +171,8 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
     const JointRecord<Scalar>& joint = joints[i];
     const int parent = joint.parent;
     if (ports) closePorts(i);
+    // A free-flyer, the root, is solved in pass 3 with the whole articulated body.
+    if (joint.type == JointType::FreeFlyer) continue;
     const int r = portCount(i);
     const int first = w.ports_begin[i];
     auto K = coupling(i);
@@ -266,13 +181,13 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
     Matrix6<Scalar>& IA = w.inertia[i];
     Vector6<Scalar>& pA = w.bias_force[i];
     const Vector6<Scalar>& c = w.bias_acceleration[i];
-    const Vector6<Scalar> S = articulated::motionSubspace(joint);
+    const Vector6<Scalar> S = localMotion(joint);
 
     // (A9) U = I^A S, D = Sᵀ I^A S, u = τ − Sᵀ p^A, and the rotor's terms.
     Vector6<Scalar>& U = w.U[i];
     U = articulated::inertiaTimesSubspace(joint, IA);
     Scalar D = S.dot(U);
-    Scalar u = Scalar(tau[i - 1]) - S.dot(pA);
+    Scalar u = Scalar(tau[joint.idx_v]) - S.dot(pA);
     const int own = ports ? w.own_slot[i] : -1;
     if (own >= 0) {
       // (A14) Rotor i's mount lies in i's subtree: its port is reduced with joint i,
@@ -281,14 +196,15 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
       U += K.col(own);
       u -= b[own];
     }
-    if (joint.rotor_mount >= 0 && rotor_model != RotorModel::Rigid) {
-      D += joint.reflected_inertia;  // k_i² I_m,i: the spin's own inertia
-      if (complete && joint.rotor_mount == parent) {
+    if (joint.rotor >= 0 && rotor_model != RotorModel::Rigid) {
+      const RotorRecord<Scalar>& rotor = rotors[joint.rotor];
+      D += rotor.reflected_inertia;  // k_i² I_m,i: the spin's own inertia
+      if (complete && rotor.mount == parent) {
         // The paper's case, stator on λ(i): the spin momentum couples q̈_i to λ(i)'s
         // angular acceleration, s = [0; z] in frame i, reached without c_i.
-        const Vector3<Scalar> z = data.rotation[i].transpose() * joint.rotor_axis;
-        U.template tail<3>() += joint.spin_inertia * z;
-        u += joint.spin_inertia * z.dot(c.template tail<3>());
+        const Vector3<Scalar> z = data.rotation[i].transpose() * rotor.axis;
+        U.template tail<3>() += rotor.spin_inertia * z;
+        u += rotor.spin_inertia * z.dot(c.template tail<3>());
       }
       // A stator on the base adds nothing more: the base never turns.
     }
@@ -327,8 +243,8 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
     const Matrix3<Scalar>& R = data.rotation[i];
     const Vector3<Scalar>& t = data.translation[i];
     if (parent > 0) {
-      articulated::addInertiaToParent(R, t, IA, w.inertia[parent]);
-      w.bias_force[parent] += articulated::forceToParent(R, t, pA);
+      spatial::addInertiaToParent(R, t, IA, w.inertia[parent]);
+      w.bias_force[parent] += spatial::forceToParent(R, t, pA);
     }
     if (ports) {
       auto Kp = coupling(parent);
@@ -337,7 +253,7 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
       for (int h = 0; h < r; ++h) {
         const int ph = w.slot_in_parent[first + h];
         if (ph < 0) continue;
-        Kp.col(ph) += articulated::forceToParent(R, t, Vector6<Scalar>(K.col(h)));
+        Kp.col(ph) += spatial::forceToParent(R, t, K.col(h));
         bp[ph] += b[h];
         for (int g = 0; g < r; ++g) {
           const int pg = w.slot_in_parent[first + g];
@@ -348,7 +264,7 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
         // (A15) Rotor i's mount lies outside i's subtree: q̈_i stays an unknown, a new
         // port of λ(i), with the row of joint i's equation: [I^A S; U_h; D], −u + Uᵀc.
         const int ns = w.new_slot[i];
-        Kp.col(ns) += articulated::forceToParent(R, t, U);
+        Kp.col(ns) += spatial::forceToParent(R, t, U);
         bp[ns] += U.dot(c) - u;
         Lp(ns, ns) += D;
         for (int h = 0; h < r; ++h) {
@@ -369,24 +285,30 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
   for (int i = 1; i <= n; ++i) {
     const JointRecord<Scalar>& joint = joints[i];
     Vector6<Scalar>& a = w.acceleration[i];
-    a = articulated::motionToChild(data.rotation[i], data.translation[i], w.acceleration[joint.parent]) +
+    a = spatial::motionToChild(data.rotation[i], data.translation[i], w.acceleration[joint.parent]) +
         w.bias_acceleration[i];
+    if (joint.type == JointType::FreeFlyer) {
+      // The root: τ = I^A a_1 + p^A over the whole robot, a_1 = a' + q̈ (S = 1).
+      const Eigen::LLT<Matrix6<Scalar>> articulated_inertia(w.inertia[i]);
+      const Vector6<Scalar> total = articulated_inertia.solve(Vector6<Scalar>(tau.template segment<6>(joint.idx_v)) -
+                                                              w.bias_force[i]);
+      ddq.template segment<6>(joint.idx_v) = total - a;
+      a = total;
+      if (ports) solvePorts(i);
+      continue;
+    }
     Scalar qdd;
     if (ports && w.new_slot[i] >= 0) {
-      qdd = ddq[i - 1];  // solved where its port closed, above
+      qdd = ddq[joint.idx_v];  // solved where its port closed, above
     } else {
       Scalar rhs = w.u[i] - w.U[i].dot(a);
       for (int h = w.ports_begin[i]; ports && h < w.ports_begin[i + 1]; ++h) {
         if (w.slot_in_parent[h] >= 0) rhs -= w.port_U[h] * portAcceleration(h);
       }
       qdd = rhs * w.D_inverse[i];
-      ddq[i - 1] = qdd;
+      ddq[joint.idx_v] = qdd;
     }
-    if (joint.type == JointType::Revolute) {
-      a.template tail<3>() += qdd * joint.axis;
-    } else {
-      a.template head<3>() += qdd * joint.axis;
-    }
+    a += localMotion(joint) * qdd;
     if (ports) solvePorts(i);
   }
   return ddq;
@@ -420,7 +342,7 @@ template <class Scalar, class Q, class V, class T>
 const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q,
                            const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<T>& tau,
                            RotorModel rotor_model = RotorModel::Complete) {
-  return detail::aba(model, data, q, dq, tau, static_cast<const Wrenches<Scalar>*>(nullptr), rotor_model);
+  return detail::articulatedBodies(model, data, q, dq, tau, static_cast<const Wrenches<Scalar>*>(nullptr), rotor_model);
 }
 
 /// Forward dynamics as above, with external wrenches acting on the links (column i-1:
@@ -430,7 +352,7 @@ const VectorX<Scalar>& aba(const Model<Scalar>& model, Data<Scalar>& data, const
                            const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<T>& tau,
                            const Wrenches<typename detail::NonDeduced<Scalar>::type>& external,
                            RotorModel rotor_model = RotorModel::Complete) {
-  return detail::aba(model, data, q, dq, tau, &external, rotor_model);
+  return detail::articulatedBodies(model, data, q, dq, tau, &external, rotor_model);
 }
 
 }  // namespace geardyn

@@ -62,21 +62,29 @@ template <class Real> std::optional<std::string> inertiaViolation(const Eigen::M
 template <class Scalar> class ModelBuilder {
  public:
   explicit ModelBuilder(const std::string& base_name = "base") {
-    model_.link_names_.push_back(base_name);
-    model_.joint_names_.emplace_back();
-    model_.types_.push_back(JointType::Revolute);
-    model_.parents_.push_back(-1);
-    model_.placements_.emplace_back();
-    model_.axes_.push_back(Vector3<Scalar>::UnitZ());
-    model_.inertials_.emplace_back();
-    model_.description_frames_.emplace_back();
-    model_.rotors_.emplace_back();
-    model_.limits_.emplace_back();
+    model_.joints_.emplace_back();
+    model_.joints_[0].link_name = base_name;
   }
 
-  /// Appends joint i = dof()+1 moving a new link i. `placement` places the joint frame in
+  /// Makes joint 1 a free-flyer (JointType::FreeFlyer) from the base, link 0, which
+  /// becomes the world, to a new link 1, the trunk, whose frame is the base frame of the
+  /// robot and whose inertial is `inertial`. Only as the first joint; every later joint
+  /// then descends from the trunk (a parent ≥ 1). Empty names default to "root_joint"
+  /// (as Pinocchio names the free-flyer it adds) and "link1".
+  int addFloatingBase(const Inertial<Scalar>& inertial, const std::string& joint_name = "",
+                      const std::string& link_name = "") {
+    if (jointCount() != 0) {
+      throw std::invalid_argument("addFloatingBase: the free-flyer must be joint 1, but the builder already has " +
+                                  std::to_string(jointCount()) + " joints");
+    }
+    return append(JointType::FreeFlyer, 0, Placement<Scalar>(), Vector3<Scalar>::UnitZ(), inertial, Placement<Scalar>(),
+                  joint_name.empty() ? "root_joint" : joint_name, link_name);
+  }
+
+  /// Appends joint i = jointCount()+1 moving a new link i. `placement` places the joint frame in
   /// the frame of link `parent` (0 = base), `axis` is in the joint frame, `inertial` in
-  /// the new link's frame. Empty names default to "joint<i>" and "link<i>".
+  /// the new link's frame. Empty names default to "joint<i>" and "link<i>". `type` is
+  /// Revolute or Prismatic (a free-flyer comes from addFloatingBase).
   int addJoint(JointType type, int parent, const Placement<Scalar>& placement, const Vector3<Scalar>& axis,
                const Inertial<Scalar>& inertial, const std::string& joint_name = "",
                const std::string& link_name = "") {
@@ -89,7 +97,7 @@ template <class Scalar> class ModelBuilder {
   int addDHJoint(JointType type, const DHParameters<Scalar>& dh, const Inertial<Scalar>& inertial,
                  const std::string& joint_name = "", const std::string& link_name = "") {
     using Angle = Eigen::AngleAxis<Scalar>;
-    const int parent = dof();
+    const int parent = jointCount();
     if (!finite(dh.a) || !finite(dh.alpha) || !finite(dh.d) || !finite(dh.theta)) {
       throw std::invalid_argument("joint " + std::to_string(parent + 1) + " ('" + orDefault(joint_name, "joint", parent + 1) +
                                   "'): DH parameters are not finite");
@@ -98,7 +106,7 @@ template <class Scalar> class ModelBuilder {
     Placement<Scalar> offset;
     offset.rotation = Angle(dh.theta, Vector3<Scalar>::UnitZ()).toRotationMatrix();
     offset.translation = Vector3<Scalar>(Scalar(0), Scalar(0), dh.d);
-    const Placement<Scalar> placement = model_.description_frames_[parent] * offset;
+    const Placement<Scalar> placement = model_.joints_[parent].description_frame * offset;
     // DH frame i in frame i: Tx(a_i) Rx(α_i).
     Placement<Scalar> dh_frame;
     dh_frame.rotation = Angle(dh.alpha, Vector3<Scalar>::UnitX()).toRotationMatrix();
@@ -109,7 +117,7 @@ template <class Scalar> class ModelBuilder {
 
   /// Gives joint i a rotor (eqs 1, 2, 20). Centre and axis are in the description frame
   /// of the mount link (see the class comment); the mount must exist when build() runs.
-  void setRotor(int joint, const Rotor<Scalar>& rotor) { model_.rotors_[checkedJoint(joint, "setRotor")] = rotor; }
+  void setRotor(int joint, const Rotor<Scalar>& rotor) { model_.joints_[checkedJoint(joint, "setRotor")].rotor = rotor; }
 
   /// Records the limits of joint i (kept for users; no algorithm enforces them).
   void setLimits(int joint, const JointLimits<Scalar>& limits) {
@@ -123,16 +131,17 @@ template <class Scalar> class ModelBuilder {
       throw std::invalid_argument(what + ": lower " + toString(limits.lower) + " is above upper " + toString(limits.upper));
     }
     if (velocity < Real(0) || effort < Real(0)) throw std::invalid_argument(what + ": velocity and effort must be >= 0");
-    model_.limits_[joint] = limits;
+    if (model_.joints_[joint].type == JointType::FreeFlyer) throw std::invalid_argument(what + ": a free-flyer has none");
+    model_.joints_[joint].limits = limits;
   }
 
   /// Adds a named frame fixed to `link` (0..n), placed in that link's frame. Frame and
   /// link names share one namespace.
   void addFrame(const std::string& name, int link, const Placement<Scalar>& placement) {
     if (name.empty()) throw std::invalid_argument("addFrame: the frame needs a name");
-    if (link < 0 || link > dof()) {
+    if (link < 0 || link > jointCount()) {
       throw std::invalid_argument("addFrame: frame '" + name + "' is on link " + std::to_string(link) +
-                                  ", which does not exist (links are 0.." + std::to_string(dof()) + ")");
+                                  ", which does not exist (links are 0.." + std::to_string(jointCount()) + ")");
     }
     checkPlacement(placement, "frame '" + name + "': placement");
     Frame<Scalar> frame;
@@ -142,10 +151,11 @@ template <class Scalar> class ModelBuilder {
     added_frames_.push_back(frame);
   }
 
-  /// Gravity acceleration g_0 in the base frame.
+  /// Gravity acceleration g_0 in the frame of link 0 (the world, with a floating base).
   void setGravity(const Vector3<Scalar>& gravity) { model_.gravity_ = gravity; }
 
-  int dof() const { return model_.dof(); }
+  /// The number of joints added so far.
+  int jointCount() const { return model_.jointCount(); }
 
   /// Checks that a rigid body is physical, as addJoint and addDHJoint do for every link:
   /// finite, mass ≥ 0, inertia symmetric, positive semi-definite (a slender rod or a point
@@ -173,21 +183,21 @@ template <class Scalar> class ModelBuilder {
   /// The builder can be reused afterwards (e.g. to add a rotor and build again).
   Model<Scalar> build() const {
     Model<Scalar> model = model_;
-    const int n = model.dof();
+    const int n = model.jointCount();
     if (!model.gravity_.allFinite()) throw std::invalid_argument("gravity is not finite");
-    std::set<std::string> joint_names, frame_names{model.link_names_[0]};
+    std::set<std::string> joint_names, frame_names{model.joints_[0].link_name};
     for (int i = 1; i <= n; ++i) {
-      if (!joint_names.insert(model.joint_names_[i]).second) {
+      if (!joint_names.insert(model.joints_[i].name).second) {
         throw std::invalid_argument(jointLabel(model, i) + ": the joint name is used twice");
       }
-      if (!frame_names.insert(model.link_names_[i]).second) {
+      if (!frame_names.insert(model.joints_[i].link_name).second) {
         throw std::invalid_argument(linkLabel(model, i) + ": the link name is used twice");
       }
     }
     model.frames_.clear();
     for (int i = 0; i <= n; ++i) {
       Frame<Scalar> own;
-      own.name = model.link_names_[i];
+      own.name = model.joints_[i].link_name;
       own.link = i;
       model.frames_.push_back(own);
     }
@@ -198,11 +208,11 @@ template <class Scalar> class ModelBuilder {
       model.frames_.push_back(frame);
     }
     for (int i = 1; i <= n; ++i) {
-      if (model.rotors_[i]) resolveRotor(model, i);
+      if (model.joints_[i].rotor) resolveRotor(model, i);
     }
     model.carried_.assign(n + 1, {});
     for (int i = 1; i <= n; ++i) {
-      if (model.rotors_[i]) model.carried_[model.rotors_[i]->mount].push_back(i);
+      if (model.joints_[i].rotor) model.carried_[model.joints_[i].rotor->mount].push_back(i);
     }
     model.augmented_.assign(n + 1, AugmentedLink<Scalar>());
     for (int i = 1; i <= n; ++i) model.augmented_[i] = augment(model, i);
@@ -218,10 +228,10 @@ template <class Scalar> class ModelBuilder {
   static Real tolerance() { return std::sqrt(std::numeric_limits<Real>::epsilon()); }
 
   static std::string jointLabel(const Model<Scalar>& model, int i) {
-    return "joint " + std::to_string(i) + " ('" + model.joint_names_[i] + "')";
+    return "joint " + std::to_string(i) + " ('" + model.joints_[i].name + "')";
   }
   static std::string linkLabel(const Model<Scalar>& model, int i) {
-    return "link " + std::to_string(i) + " ('" + model.link_names_[i] + "')";
+    return "link " + std::to_string(i) + " ('" + model.joints_[i].link_name + "')";
   }
 
   static std::string orDefault(const std::string& name, const char* kind, int i) {
@@ -237,9 +247,9 @@ template <class Scalar> class ModelBuilder {
   }
 
   int checkedJoint(int joint, const char* function) const {
-    if (joint < 1 || joint > dof()) {
+    if (joint < 1 || joint > jointCount()) {
       throw std::invalid_argument(std::string(function) + ": joint " + std::to_string(joint) +
-                                  " does not exist (the model has " + std::to_string(dof()) + " joints)");
+                                  " does not exist (the model has " + std::to_string(jointCount()) + " joints)");
     }
     return joint;
   }
@@ -247,45 +257,38 @@ template <class Scalar> class ModelBuilder {
   int append(JointType type, int parent, const Placement<Scalar>& placement, const Vector3<Scalar>& axis,
              const Inertial<Scalar>& inertial, const Placement<Scalar>& description_frame,
              const std::string& joint_name, const std::string& link_name) {
-    const int i = dof() + 1;
-    model_.joint_names_.push_back(orDefault(joint_name, "joint", i));
-    model_.link_names_.push_back(orDefault(link_name, "link", i));
-    const std::string label = jointLabel(model_, i);
-    if (parent < 0 || parent >= i) {
-      model_.joint_names_.pop_back();
-      model_.link_names_.pop_back();
-      throw std::invalid_argument(label + ": parent link " + std::to_string(parent) + " is not in 0.." +
-                                  std::to_string(i - 1) + " (a parent must come before its child)");
-    }
+    const int i = jointCount() + 1;
+    detail::JointDescription<Scalar> joint;
+    joint.name = orDefault(joint_name, "joint", i);
+    joint.link_name = orDefault(link_name, "link", i);
+    model_.joints_.push_back(joint);
     try {
+      const std::string label = jointLabel(model_, i);
+      if (parent < 0 || parent >= i) {
+        throw std::invalid_argument(label + ": parent link " + std::to_string(parent) + " is not in 0.." +
+                                    std::to_string(i - 1) + " (a parent must come before its child)");
+      }
+      if (type == JointType::FreeFlyer && i != 1) {
+        throw std::invalid_argument(label + ": a free-flyer can only be joint 1 (ModelBuilder::addFloatingBase)");
+      }
+      if (i > 1 && model_.joints_[1].type == JointType::FreeFlyer && parent == 0) {
+        throw std::invalid_argument(label + ": its parent is the world, but with a floating base every joint "
+                                            "descends from the trunk (link 1, '" + model_.joints_[1].link_name + "')");
+      }
       checkPlacement(placement, label + ": placement");
-      model_.types_.push_back(type);
-      model_.parents_.push_back(parent);
-      model_.placements_.push_back(placement);
-      model_.axes_.push_back(unitAxis(axis, label + ": axis"));
-      model_.description_frames_.push_back(description_frame);
-      model_.inertials_.push_back(toLinkFrame(inertial, description_frame));
-      model_.rotors_.emplace_back();
-      model_.limits_.emplace_back();
-      checkInertial(model_.inertials_.back(), linkLabel(model_, i) + ": inertial", !accept_unrealisable_inertias_);
+      detail::JointDescription<Scalar>& added = model_.joints_.back();
+      added.type = type;
+      added.parent = parent;
+      added.placement = placement;
+      added.axis = unitAxis(axis, label + ": axis");
+      added.description_frame = description_frame;
+      added.inertial = toLinkFrame(inertial, description_frame);
+      checkInertial(added.inertial, linkLabel(model_, i) + ": inertial", !accept_unrealisable_inertias_);
     } catch (...) {
-      rollback(i);
+      model_.joints_.pop_back();
       throw;
     }
     return i;
-  }
-
-  // Restores the builder to i - 1 joints after a failed append.
-  void rollback(int i) {
-    for (auto* names : {&model_.joint_names_, &model_.link_names_}) names->resize(i);
-    model_.types_.resize(i);
-    model_.parents_.resize(i);
-    model_.placements_.resize(i);
-    model_.axes_.resize(i, Vector3<Scalar>::UnitZ());
-    model_.description_frames_.resize(i);
-    model_.inertials_.resize(i);
-    model_.rotors_.resize(i);
-    model_.limits_.resize(i);
   }
 
   static Inertial<Scalar> toLinkFrame(const Inertial<Scalar>& inertial, const Placement<Scalar>& frame) {
@@ -338,11 +341,13 @@ template <class Scalar> class ModelBuilder {
   // Checks rotor i and rewrites it with its mount resolved to a link index and its
   // centre and axis in the mount link's frame, axis of unit length.
   static void resolveRotor(Model<Scalar>& model, int i) {
-    Rotor<Scalar>& rotor = *model.rotors_[i];
+    detail::JointDescription<Scalar>& joint = model.joints_[i];
+    Rotor<Scalar>& rotor = *joint.rotor;
     const std::string what = jointLabel(model, i) + ": rotor";
-    const int n = model.dof();
-    const bool on_parent = rotor.mount == kParentLink || rotor.mount == model.parents_[i];
-    if (rotor.mount == kParentLink) rotor.mount = model.parents_[i];
+    if (joint.type == JointType::FreeFlyer) throw std::invalid_argument(what + ": a free-flyer has no motor");
+    const int n = model.jointCount();
+    const bool on_parent = rotor.mount == kParentLink || rotor.mount == joint.parent;
+    if (rotor.mount == kParentLink) rotor.mount = joint.parent;
     if (rotor.mount < 0 || rotor.mount > n) {
       throw std::invalid_argument(what + ": mount link " + std::to_string(rotor.mount) + " is not in 0.." +
                                   std::to_string(n));
@@ -375,24 +380,23 @@ template <class Scalar> class ModelBuilder {
     if (!on_parent && (!rotor.center || !rotor.axis)) {
       throw std::invalid_argument(what + ": a rotor not mounted on the parent link needs an explicit center and axis");
     }
-    const Placement<Scalar>& frame = model.description_frames_[rotor.mount];
-    const Placement<Scalar>& joint = model.placements_[i];
+    const Placement<Scalar>& frame = model.joints_[rotor.mount].description_frame;
     if (rotor.center && !finite(*rotor.center)) throw std::invalid_argument(what + ": center is not finite");
     rotor.center = rotor.center ? Vector3<Scalar>(frame.rotation * *rotor.center + frame.translation)
-                                : joint.translation;
+                                : joint.placement.translation;
     rotor.axis = rotor.axis ? Vector3<Scalar>(frame.rotation * unitAxis(*rotor.axis, what + ": axis"))
-                            : Vector3<Scalar>(joint.rotation * model.axes_[i]);
+                            : Vector3<Scalar>(joint.placement.rotation * joint.axis);
   }
 
   // Eq 21 and 27: link i plus the rigid bodies of the rotors it carries, about the
   // origin of frame i.
   static AugmentedLink<Scalar> augment(const Model<Scalar>& model, int i) {
-    const Inertial<Scalar>& link = model.inertials_[i];
+    const Inertial<Scalar>& link = model.joints_[i].inertial;
     Scalar mass = link.mass;
     Vector3<Scalar> first_moment = link.mass * link.com;
     Matrix3<Scalar> inertia_origin = link.inertia + link.mass * steiner(link.com);
     for (int j : model.carried_[i]) {
-      const Rotor<Scalar>& rotor = *model.rotors_[j];
+      const Rotor<Scalar>& rotor = *model.joints_[j].rotor;
       if (rotor.rigid_body_in_mount_inertial) continue;
       const Vector3<Scalar>& z = *rotor.axis;
       const Matrix3<Scalar> rotor_inertia = rotor.transverse_inertia * Matrix3<Scalar>::Identity() +

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "geardyn/model.hpp"
-
+#include "geardyn/spatial.hpp"
 
 #include <vector>
 
@@ -14,33 +14,47 @@ namespace geardyn {
 /// frame i.
 template <class Scalar> struct Data {
   explicit Data(const Model<Scalar>& model)
-      : dof(model.dof()),
-        rotation(dof + 1, Matrix3<Scalar>::Identity()),
-        translation(dof + 1, Vector3<Scalar>::Zero()),
-        omega(dof + 1, Vector3<Scalar>::Zero()),
-        domega(dof + 1, Vector3<Scalar>::Zero()),
-        ddp(dof + 1, Vector3<Scalar>::Zero()),
-        f(dof + 1, Vector3<Scalar>::Zero()),
-        mu(dof + 1, Vector3<Scalar>::Zero()),
-        tau(VectorX<Scalar>::Zero(dof)),
-        mass_matrix(MatrixX<Scalar>::Zero(dof, dof)),
-        coriolis(MatrixX<Scalar>::Zero(dof, dof)),
-        ddq(VectorX<Scalar>::Zero(dof)),
-        velocity(dof + 1, Vector3<Scalar>::Zero()),
-        world(dof + 1),
-        composite_mass(dof + 1, Scalar(0)),
-        composite_first_moment(dof + 1, Vector3<Scalar>::Zero()),
-        composite_inertia(dof + 1, Matrix3<Scalar>::Zero()),
-        motion_subspace(Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, dof + 1)),
-        regressor(MatrixX<Scalar>::Zero(dof, kParametersPerJoint * dof)),
+      : joint_count(model.jointCount()),
+        nq(model.nq()),
+        nv(model.nv()),
+        rotation(joint_count + 1, Matrix3<Scalar>::Identity()),
+        translation(joint_count + 1, Vector3<Scalar>::Zero()),
+        world(joint_count + 1),
+        motion_subspace(Matrix6X<Scalar>::Zero(6, nv)),
+        omega(joint_count + 1, Vector3<Scalar>::Zero()),
+        domega(joint_count + 1, Vector3<Scalar>::Zero()),
+        ddp(joint_count + 1, Vector3<Scalar>::Zero()),
+        f(joint_count + 1, Vector3<Scalar>::Zero()),
+        mu(joint_count + 1, Vector3<Scalar>::Zero()),
+        velocity(joint_count + 1, Vector3<Scalar>::Zero()),
+        tau(VectorX<Scalar>::Zero(nv)),
+        nle(VectorX<Scalar>::Zero(nv)),
+        g(VectorX<Scalar>::Zero(nv)),
+        velocity_terms(VectorX<Scalar>::Zero(nv)),
+        mass_matrix(MatrixX<Scalar>::Zero(nv, nv)),
+        mass_matrix_factor(MatrixX<Scalar>::Zero(nv, nv)),
+        coriolis(MatrixX<Scalar>::Zero(nv, nv)),
+        ddq(VectorX<Scalar>::Zero(nv)),
+        composite(joint_count + 1),
+        regressor(MatrixX<Scalar>::Zero(nv, kParametersPerJoint * joint_count)),
         aba_workspace(model) {}
 
-  /// The number of joints of the model this workspace was made for.
-  int dof;
-  /// R^{λ(i)}_i(q): orientation of frame i in the frame of its parent.
+  /// The model this workspace was made for: its number of joints, nq and nv.
+  int joint_count, nq, nv;
+
+  // ---- kinematics (kinematics.hpp), written by every algorithm ----
+  /// R^{λ(i)}_i(q), r_{λ(i),i}(q): orientation and origin of frame i in its parent's frame.
   std::vector<Matrix3<Scalar>> rotation;
-  /// r_{λ(i),i}(q): origin of frame i in the frame of its parent.
   std::vector<Vector3<Scalar>> translation;
+  /// Placement of frame i in the world, the frame of link 0 (massMatrix, coriolisMatrix,
+  /// regressor, potentialEnergy).
+  std::vector<Placement<Scalar>> world;
+  /// S: every joint's motion subspace in the world, [linear; angular] about the world's
+  /// origin, joint i in columns idx_v..idx_v+nv (massMatrix, coriolisMatrix, regressor).
+  Matrix6X<Scalar> motion_subspace;
+  // ---- end ----
+
+  // ---- Newton–Euler (rnea.hpp), all in frame i ----
   /// ω_i, ω̇_i (eqs 40, 42).
   std::vector<Vector3<Scalar>> omega, domega;
   /// p̈_i − g_0 (eq 43, gravity folded in as a base acceleration).
@@ -48,72 +62,65 @@ template <class Scalar> struct Data {
   /// f_i, μ_i (eqs 35, 38): force and moment exerted on augmented link i by its parent,
   /// the moment about the origin of frame i.
   std::vector<Vector3<Scalar>> f, mu;
-  /// The generalised forces of the last inverse dynamics call (rnea, gravity,
-  /// nonlinearEffects).
-  VectorX<Scalar> tau;
-  /// B(q) of the last massMatrix call (eq 14; both triangles filled); after
-  /// forwardDynamics, B's Cholesky factor (lower triangle).
-  MatrixX<Scalar> mass_matrix;
-  /// C(q, q̇) of the last coriolisMatrix call.
-  MatrixX<Scalar> coriolis;
-  /// q̈ of the last forward dynamics call.
-  VectorX<Scalar> ddq;
-
-  // ---- massMatrix, energies and forwardDynamics workspace (dynamics.hpp) ----
   /// ṗ_i: velocity of the origin of frame i (kineticEnergy).
   std::vector<Vector3<Scalar>> velocity;
-  /// Placement of frame i in the base frame (potentialEnergy, regressor, massMatrix).
-  std::vector<Placement<Scalar>> world;
-  /// Composite rigid body of the subtree of link i, about the origin of frame i, in
-  /// frame i: mass, first moment, inertia (massMatrix).
-  std::vector<Scalar> composite_mass;
-  std::vector<Vector3<Scalar>> composite_first_moment;
-  std::vector<Matrix3<Scalar>> composite_inertia;
-  /// S_i: joint i's motion at unit rate in the base frame, [a_i; p_i × a_i] (revolute) or
-  /// [0; a_i] (prismatic), a_i its axis, p_i the origin of frame i (massMatrix, regressor).
-  Eigen::Matrix<Scalar, 6, Eigen::Dynamic> motion_subspace;
   // ---- end ----
 
+  // ---- results: each algorithm writes its own ----
+  /// τ of the last rnea call.
+  VectorX<Scalar> tau;
+  /// h(q, q̇) = C(q, q̇) q̇ + g(q) of the last nonlinearEffects call (and of forwardDynamics).
+  VectorX<Scalar> nle;
+  /// g(q) of the last gravity call.
+  VectorX<Scalar> g;
+  /// C(q, q̇) q̇ of the last velocityTerms call.
+  VectorX<Scalar> velocity_terms;
+  /// B(q) of the last massMatrix call (eq 14; both triangles filled; also forwardDynamics).
+  MatrixX<Scalar> mass_matrix;
+  /// The Cholesky factor L of B (lower triangle, B = L Lᵀ) of the last forwardDynamics call.
+  MatrixX<Scalar> mass_matrix_factor;
+  /// C(q, q̇) of the last coriolisMatrix call.
+  MatrixX<Scalar> coriolis;
+  /// q̈ of the last forwardDynamics or aba call.
+  VectorX<Scalar> ddq;
+  // ---- end ----
+
+  /// The composite rigid body of the subtree of link i, about the origin of frame i, in
+  /// frame i (massMatrix).
+  std::vector<spatial::Inertia<Scalar>> composite;
+
   // ---- regressor (regressor.hpp) ----
-  /// Y(q, q̇, q̈) of the last regressor call: n × 11n, τ = Y π (eqs 32–34).
+  /// Y(q, q̇, q̈) of the last regressor call: nv × 11n, τ = Y π (eqs 32–34).
   MatrixX<Scalar> regressor;
   // ---- end ----
 
   // ---- coriolisMatrix workspace ----
-  /// Scratch of coriolisMatrix (coriolis.hpp): the motion of every link in the base frame
-  /// and the composite quantities of the subtree of each link. Internal layout, may change.
+  /// Scratch of coriolisMatrix (coriolis.hpp), in the world: each link's motion and the
+  /// composite quantities of its subtree. Internal layout, may change.
   struct CoriolisWorkspace {
-    explicit CoriolisWorkspace(int dof)
-        : rotation(dof + 1, Matrix3<Scalar>::Identity()),
-          origin(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)),
-          velocity(Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, dof + 1)),
-          axis(Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, dof + 1)),
-          axis_rate(Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, dof + 1)),
-          mass(VectorX<Scalar>::Zero(dof + 1)),
-          first_moment(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)),
-          momentum(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)),
-          inertia(dof + 1, Matrix3<Scalar>::Zero()),
-          coupling(dof + 1, Matrix3<Scalar>::Zero()),
-          spin_moment(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)),
-          spin_momentum(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, dof + 1)) {}
-    /// R^0_i and p^0_i: orientation and origin of frame i in the base frame.
-    std::vector<Matrix3<Scalar>> rotation;
-    Eigen::Matrix<Scalar, 3, Eigen::Dynamic> origin;
-    /// Spatial velocity of link i [ω; v_O] (v_O: of the point at the base origin).
-    Eigen::Matrix<Scalar, 6, Eigen::Dynamic> velocity;
-    /// Column i of the base-frame Jacobian, S_i, and its time derivative Ṡ_i.
-    Eigen::Matrix<Scalar, 6, Eigen::Dynamic> axis, axis_rate;
-    /// Composite of the subtree of link i about the base origin: mass, first moment,
-    /// linear momentum, inertia Î_O, and the top-left block of the Coriolis factor B.
-    VectorX<Scalar> mass;
-    Eigen::Matrix<Scalar, 3, Eigen::Dynamic> first_moment, momentum;
-    std::vector<Matrix3<Scalar>> inertia, coupling;
+    explicit CoriolisWorkspace(int links, int nv)
+        : velocity(Matrix6X<Scalar>::Zero(6, links)),
+          axis_rate(Matrix6X<Scalar>::Zero(6, nv)),
+          body(links),
+          momentum(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, links)),
+          coupling(links, Matrix3<Scalar>::Zero()),
+          spin_moment(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, links)),
+          spin_momentum(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, links)) {}
+    /// Spatial velocity of link i [v_O; ω] (v_O: of the body point at the world's origin).
+    Matrix6X<Scalar> velocity;
+    /// Ṡ, the time derivative of data.motion_subspace.
+    Matrix6X<Scalar> axis_rate;
+    /// Composite of the subtree of link i about the world's origin: its inertia, linear
+    /// momentum, and the top-left block of the Coriolis factor B.
+    std::vector<spatial::Inertia<Scalar>> body;
+    Eigen::Matrix<Scalar, 3, Eigen::Dynamic> momentum;
+    std::vector<Matrix3<Scalar>> coupling;
     /// Rotor i on its joint's parent M (Complete): ½ s_i ω_M × z_i and s_i z_i, the
     /// rotor's terms in column and row i, folded into the backward walk of joint i.
     Eigen::Matrix<Scalar, 3, Eigen::Dynamic> spin_moment, spin_momentum;
   };
-  /// Made with the constructor (this default initialiser runs there, after dof).
-  CoriolisWorkspace coriolis_workspace{dof};
+  /// Made with the constructor (this default initialiser runs there, after nv).
+  CoriolisWorkspace coriolis_workspace{joint_count + 1, nv};
   // ---- end ----
 
   // ---- aba workspace ----
@@ -125,11 +132,11 @@ template <class Scalar> struct Data {
   /// that structure depends only on the model and is laid out here once.
   struct AbaWorkspace {
     template <class T> using Aligned = std::vector<T, Eigen::aligned_allocator<T>>;
-    using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
-    using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
+    using Vector6 = geardyn::Vector6<Scalar>;
+    using Matrix6 = geardyn::Matrix6<Scalar>;
 
     explicit AbaWorkspace(const Model<Scalar>& model) {
-      const int n = model.dof();
+      const int n = model.jointCount();
       const auto& joints = model.jointRecords();
       velocity.assign(n + 1, Vector6::Zero());
       bias_acceleration = acceleration = bias_force = U = velocity;
@@ -142,7 +149,7 @@ template <class Scalar> struct Data {
       std::vector<std::vector<int>> lists(n + 1);  // the ports of each link, ascending
       for (int j = 1; j <= n; ++j) {
         parents[j] = joints[j].parent;
-        mounts[j] = joints[j].rotor_mount;
+        mounts[j] = joints[j].rotor >= 0 ? model.rotorRecords()[joints[j].rotor].mount : -1;
         depth[j] = depth[parents[j]] + 1;
       }
       for (int j = 1; j <= n; ++j) {

@@ -4,9 +4,12 @@
 
 #include "geardyn/version.hpp"
 #include "geardyn/types.hpp"
+#include "geardyn/spatial.hpp"
 #include "geardyn/model.hpp"
 #include "geardyn/builder.hpp"
 #include "geardyn/data.hpp"
+#include "geardyn/kinematics.hpp"
+#include "geardyn/configuration.hpp"
 #include "geardyn/rnea.hpp"
 #include "geardyn/dynamics.hpp"
 #include "geardyn/coriolis.hpp"

@@ -3,6 +3,7 @@
 /// augmented links (eqs 21, 27) computed once. Build one with ModelBuilder.
 #pragma once
 
+#include "geardyn/spatial.hpp"
 #include "geardyn/types.hpp"
 
 #include <stdexcept>
@@ -32,22 +33,55 @@ template <class Scalar> struct JointRecord {
   AxisKind axis_kind = AxisKind::General;
   JointType type = JointType::Revolute;
   int parent = 0;
-  Scalar mass = Scalar(0);            ///< augmentedLink(i): m, m p_C, Î
-  Vector3<Scalar> first_moment;
-  Matrix3<Scalar> inertia_origin;
-  int rotor_mount = -1;               ///< the mount of rotor i, -1 without a rotor
-  Vector3<Scalar> rotor_axis;         ///< z_m,i in the mount's frame
-  Scalar gear_ratio = Scalar(0);      ///< k_r,i (0 without a rotor)
-  Scalar spin_inertia = Scalar(0);    ///< k_r,i I_m,i
-  Scalar reflected_inertia = Scalar(0);  ///< k_r,i² I_m,i
-  int carried_begin = 0, carried_end = 0;  ///< range of Model::carriedSpins() of link i
+  int idx_q = 0, idx_v = 0, nv = 1;   ///< coordinates(i)
+  spatial::Inertia<Scalar> body;      ///< augmentedLink(i): m, m p_C, Î about the origin of frame i
+  int rotor = -1;                     ///< joint i's entry in Model::rotorRecords(), -1 without a rotor
+  int carried_begin = 0, carried_end = 0;  ///< the rotorRecords() that link i carries
 };
 
-/// A rotor's spin as seen by the link that carries it (eq 38's last two terms).
-template <class Scalar> struct CarriedSpin {
-  int joint;                          ///< the rotor's joint j
-  Vector3<Scalar> axis;               ///< z_m,j in the carrier's frame
-  Scalar spin_inertia;                ///< k_r,j I_m,j
+/// What the recursions read for one rotor (Model fills it when built): its joint, its
+/// mount and its spin (eqs 1, 2, 20). Model::rotorRecords() lists them by mount, so that
+/// the rotors a link carries are consecutive.
+template <class Scalar> struct RotorRecord {
+  int joint = 0;                      ///< the joint j it drives: θ̇_m = k_r q̇_j (eq 1)
+  int idx_v = 0;                      ///< q̇_j's index in q̇
+  int mount = 0;                      ///< the link M carrying its stator
+  Vector3<Scalar> axis;               ///< z_m, in the mount's frame
+  Scalar gear_ratio = Scalar(0);      ///< k_r
+  Scalar spin_inertia = Scalar(0);    ///< k_r I_m
+  Scalar reflected_inertia = Scalar(0);  ///< k_r² I_m
+};
+
+/// Everything the builder is told about joint i and link i, in one record (entry 0 holds
+/// the base's name and description frame).
+template <class Scalar> struct JointDescription {
+  std::string name;
+  std::string link_name;
+  JointType type = JointType::Revolute;
+  int parent = -1;
+  Placement<Scalar> placement;
+  Vector3<Scalar> axis = Vector3<Scalar>::UnitZ();
+  Inertial<Scalar> inertial;
+  Placement<Scalar> description_frame;
+  std::optional<Rotor<Scalar>> rotor;
+  std::optional<JointLimits<Scalar>> limits;
+  JointCoordinates coordinates;
+
+  template <class NewScalar> JointDescription<NewScalar> cast() const {
+    JointDescription<NewScalar> out;
+    out.name = name;
+    out.link_name = link_name;
+    out.type = type;
+    out.parent = parent;
+    out.placement = placement.template cast<NewScalar>();
+    out.axis = axis.template cast<NewScalar>();
+    out.inertial = inertial.template cast<NewScalar>();
+    out.description_frame = description_frame.template cast<NewScalar>();
+    if (rotor) out.rotor = rotor->template cast<NewScalar>();
+    if (limits) out.limits = limits->template cast<NewScalar>();
+    out.coordinates = coordinates;
+    return out;
+  }
 };
 
 }  // namespace detail
@@ -77,35 +111,50 @@ template <class Scalar> struct AugmentedLink {
   }
 };
 
-/// A kinematic tree of n joints moving links 1..n over a fixed base, link 0, in the
-/// paper's numbering: joint i moves link i relative to its parent link λ(i) < i, and
-/// q(i-1) is its coordinate. The frame of link i has its origin on joint i's axis; it is
-/// placed in the parent's frame by placement(i) and then moved by the joint (a rotation
-/// q_i about axis(i), or a translation q_i along it).
+/// A kinematic tree of n joints moving links 1..n over a base, link 0, in the paper's
+/// numbering: joint i moves link i relative to its parent link λ(i) < i. The frame of link
+/// i has its origin on joint i's axis; it is placed in the parent's frame by placement(i)
+/// and then moved by the joint (a rotation q_i about axis(i), a translation q_i along it,
+/// or for a free-flyer any motion). Joint i's coordinates are q.segment(idx_q, nq) and its
+/// velocities q̇.segment(idx_v, nv) (coordinates(i)); q has nq() entries, q̇, q̈ and τ nv().
+///
+/// Link 0 is fixed. With a floating base (hasFloatingBase()), joint 1 is a free-flyer from
+/// link 0, the world, to link 1, the trunk, and every other joint descends from the trunk.
 ///
 /// Immutable once built and safe to share between threads; each thread brings its own
 /// Data. All vectors are in link frames.
 template <class Scalar> class Model {
  public:
-  /// Number of joints n (= size of q, q̇, q̈, τ).
-  int dof() const { return static_cast<int>(parents_.size()) - 1; }
+  /// Number of joints n: joints 1..n, links 0..n.
+  int jointCount() const { return static_cast<int>(joints_.size()) - 1; }
+  /// Size of a configuration q (7 for a free-flyer, 1 for every other joint).
+  int nq() const { return nq_; }
+  /// Size of q̇, q̈ and τ, the degrees of freedom (6 for a free-flyer, 1 for every other joint).
+  int nv() const { return nv_; }
+  /// Whether joint 1 is a free-flyer (JointType::FreeFlyer).
+  bool hasFloatingBase() const { return jointCount() > 0 && joints_[1].type == JointType::FreeFlyer; }
+  /// Where joint i's coordinates and velocities sit in q, q̇, q̈ and τ.
+  const JointCoordinates& coordinates(int i) const { return joints_[checkJoint(i)].coordinates; }
 
   /// λ(i) for joint i in 1..n.
-  int parent(int i) const { return parents_[checkJoint(i)]; }
-  JointType jointType(int i) const { return types_[checkJoint(i)]; }
-  /// Placement of joint i's frame (at q_i = 0) in the frame of link λ(i).
-  const Placement<Scalar>& placement(int i) const { return placements_[checkJoint(i)]; }
-  /// Unit axis of joint i, in frame i.
-  const Vector3<Scalar>& axis(int i) const { return axes_[checkJoint(i)]; }
-  const std::string& jointName(int i) const { return joint_names_[checkJoint(i)]; }
+  int parent(int i) const { return joints_[checkJoint(i)].parent; }
+  JointType jointType(int i) const { return joints_[checkJoint(i)].type; }
+  /// Placement of joint i's frame (at q_i = 0) in the frame of link λ(i) (identity for a
+  /// free-flyer).
+  const Placement<Scalar>& placement(int i) const { return joints_[checkJoint(i)].placement; }
+  /// Unit axis of joint i, in frame i (unused for a free-flyer).
+  const Vector3<Scalar>& axis(int i) const { return joints_[checkJoint(i)].axis; }
+  const std::string& jointName(int i) const { return joints_[checkJoint(i)].name; }
   /// Name of link i in 0..n (0 is the base).
-  const std::string& linkName(int i) const { return link_names_[checkLink(i)]; }
+  const std::string& linkName(int i) const { return joints_[checkLink(i)].link_name; }
   /// Joint (= link) index with this name; throws std::invalid_argument if unknown.
-  int jointIndex(const std::string& name) const { return findName(joint_names_, name, "joint", 1); }
-  int linkIndex(const std::string& name) const { return findName(link_names_, name, "link", 0); }
+  int jointIndex(const std::string& name) const { return findName(name, &detail::JointDescription<Scalar>::name, "joint", 1); }
+  int linkIndex(const std::string& name) const {
+    return findName(name, &detail::JointDescription<Scalar>::link_name, "link", 0);
+  }
 
   /// Limits of joint i, if it has any.
-  const std::optional<JointLimits<Scalar>>& limits(int i) const { return limits_[checkJoint(i)]; }
+  const std::optional<JointLimits<Scalar>>& limits(int i) const { return joints_[checkJoint(i)].limits; }
   /// Every named frame: first the frame of each link 0..n (in link order, frame k is link
   /// k's own), then the frames added to the builder, in the order they were added.
   const std::vector<Frame<Scalar>>& frames() const { return frames_; }
@@ -119,25 +168,26 @@ template <class Scalar> class Model {
   }
 
   /// The link's own inertial (without rotors), in frame i.
-  const Inertial<Scalar>& linkInertial(int i) const { return inertials_[checkJoint(i)]; }
+  const Inertial<Scalar>& linkInertial(int i) const { return joints_[checkJoint(i)].inertial; }
   /// The rotor driving joint i, resolved: mount is a link index, center and axis
   /// are set, in the mount link's frame, axis of unit length.
-  const std::optional<Rotor<Scalar>>& rotor(int i) const { return rotors_[checkJoint(i)]; }
+  const std::optional<Rotor<Scalar>>& rotor(int i) const { return joints_[checkJoint(i)].rotor; }
   /// Augmented link i (eqs 21, 27): link i and the rigid bodies of the rotors it carries.
   const AugmentedLink<Scalar>& augmentedLink(int i) const { return augmented_[checkJoint(i)]; }
   /// The joints whose rotors link i (0..n) carries.
   const std::vector<int>& rotorsCarriedBy(int i) const { return carried_[checkLink(i)]; }
   /// The frame in which link i was described to the builder (the Denavit–Hartenberg
   /// frame i for ModelBuilder::addDHJoint, else frame i itself), placed in frame i.
-  const Placement<Scalar>& descriptionFrame(int i) const { return description_frames_[checkLink(i)]; }
+  const Placement<Scalar>& descriptionFrame(int i) const { return joints_[checkLink(i)].description_frame; }
 
   /// Entry i (1..n, entry 0 unused) packs what the recursions read for joint i; the
-  /// spins carried by link i are carriedSpins()[carried_begin, carried_end). Internal
+  /// rotors carried by link i are rotorRecords()[carried_begin, carried_end). Internal
   /// layout for the algorithms: read the accessors above instead.
   const std::vector<detail::JointRecord<Scalar>>& jointRecords() const { return records_; }
-  const std::vector<detail::CarriedSpin<Scalar>>& carriedSpins() const { return carried_spins_; }
+  const std::vector<detail::RotorRecord<Scalar>>& rotorRecords() const { return rotor_records_; }
 
-  /// Gravity acceleration g_0 in the base frame (default 9.81 m/s² along −z).
+  /// Gravity acceleration g_0 in the world frame, the frame of link 0 (default 9.81 m/s²
+  /// along −z).
   const Vector3<Scalar>& gravity() const { return gravity_; }
   /// A copy of this model under another gravity.
   Model withGravity(const Vector3<Scalar>& gravity) const {
@@ -150,26 +200,11 @@ template <class Scalar> class Model {
   /// The same model in another scalar type (float, Eigen::AutoDiffScalar, ...).
   template <class NewScalar> Model<NewScalar> cast() const {
     Model<NewScalar> out;
-    out.joint_names_ = joint_names_;
-    out.link_names_ = link_names_;
-    out.types_ = types_;
-    out.parents_ = parents_;
+    out.joints_ = castAll<NewScalar>(joints_);
     out.carried_ = carried_;
     out.gravity_ = gravity_.template cast<NewScalar>();
-    out.placements_ = castAll<NewScalar>(placements_);
-    out.description_frames_ = castAll<NewScalar>(description_frames_);
-    out.inertials_ = castAll<NewScalar>(inertials_);
     out.frames_ = castAll<NewScalar>(frames_);
-    for (const auto& limits : limits_) {
-      out.limits_.push_back(limits ? std::optional<JointLimits<NewScalar>>(limits->template cast<NewScalar>())
-                                   : std::nullopt);
-    }
     out.augmented_ = castAll<NewScalar>(augmented_);
-    for (const auto& axis : axes_) out.axes_.push_back(axis.template cast<NewScalar>());
-    for (const auto& rotor : rotors_) {
-      out.rotors_.push_back(rotor ? std::optional<Rotor<NewScalar>>(rotor->template cast<NewScalar>())
-                                  : std::nullopt);
-    }
     out.pack();
     return out;
   }
@@ -181,42 +216,57 @@ template <class Scalar> class Model {
 
   Model() = default;
 
-  // Fills records_ and carried_spins_ from the description and the augmented links.
+  // Fills the coordinates, records_ and rotor_records_ from the description and the
+  // augmented links.
   void pack() {
-    const int n = dof();
+    const int n = jointCount();
+    nq_ = nv_ = 0;
+    for (int i = 1; i <= n; ++i) {
+      JointCoordinates& c = joints_[i].coordinates;
+      const bool free = joints_[i].type == JointType::FreeFlyer;
+      c = {nq_, free ? 7 : 1, nv_, free ? 6 : 1};
+      nq_ += c.nq;
+      nv_ += c.nv;
+    }
     records_.assign(n + 1, detail::JointRecord<Scalar>());
-    carried_spins_.clear();
+    rotor_records_.clear();
     for (int i = 0; i <= n; ++i) {
       detail::JointRecord<Scalar>& record = records_[i];
-      record.carried_begin = static_cast<int>(carried_spins_.size());
+      record.carried_begin = static_cast<int>(rotor_records_.size());
       for (int j : carried_[i]) {
-        const Rotor<Scalar>& rotor = *rotors_[j];
-        carried_spins_.push_back({j, *rotor.axis, rotor.gear_ratio * rotor.axial_inertia});
+        const Rotor<Scalar>& rotor = *joints_[j].rotor;
+        records_[j].rotor = static_cast<int>(rotor_records_.size());
+        detail::RotorRecord<Scalar> spin;
+        spin.joint = j;
+        spin.idx_v = joints_[j].coordinates.idx_v;
+        spin.mount = i;
+        spin.axis = *rotor.axis;
+        spin.gear_ratio = rotor.gear_ratio;
+        spin.spin_inertia = rotor.gear_ratio * rotor.axial_inertia;
+        spin.reflected_inertia = rotor.gear_ratio * spin.spin_inertia;
+        rotor_records_.push_back(spin);
       }
-      record.carried_end = static_cast<int>(carried_spins_.size());
+      record.carried_end = static_cast<int>(rotor_records_.size());
       if (i == 0) continue;
-      record.rotation = placements_[i].rotation;
-      record.translation = placements_[i].translation;
-      record.axis = axes_[i];
+      const detail::JointDescription<Scalar>& joint = joints_[i];
+      record.rotation = joint.placement.rotation;
+      record.translation = joint.placement.translation;
+      record.axis = joint.axis;
       for (int k = 0; k < 3; ++k) {
         const Vector3<Scalar> unit = Vector3<Scalar>::Unit(k);
-        if (axes_[i] == unit || axes_[i] == -unit) {
+        if (joint.axis == unit || joint.axis == -unit) {
           record.axis_kind = static_cast<detail::AxisKind>(k);
-          record.axis_sign = axes_[i][k];
+          record.axis_sign = joint.axis[k];
         }
       }
-      record.type = types_[i];
-      record.parent = parents_[i];
-      record.mass = augmented_[i].mass;
-      record.first_moment = augmented_[i].first_moment;
-      record.inertia_origin = augmented_[i].inertia_origin;
-      if (const auto& rotor = rotors_[i]) {
-        record.rotor_mount = rotor->mount;
-        record.rotor_axis = *rotor->axis;
-        record.gear_ratio = rotor->gear_ratio;
-        record.spin_inertia = rotor->gear_ratio * rotor->axial_inertia;
-        record.reflected_inertia = rotor->gear_ratio * record.spin_inertia;
-      }
+      record.type = joint.type;
+      record.parent = joint.parent;
+      record.idx_q = joint.coordinates.idx_q;
+      record.idx_v = joint.coordinates.idx_v;
+      record.nv = joint.coordinates.nv;
+      record.body.mass = augmented_[i].mass;
+      record.body.first_moment = augmented_[i].first_moment;
+      record.body.rotational = augmented_[i].inertia_origin;
     }
   }
 
@@ -228,42 +278,33 @@ template <class Scalar> class Model {
   }
 
   int checkJoint(int i) const {
-    if (i < 1 || i > dof()) {
-      throw std::out_of_range("joint index " + std::to_string(i) + " is not in 1.." + std::to_string(dof()));
+    if (i < 1 || i > jointCount()) {
+      throw std::out_of_range("joint index " + std::to_string(i) + " is not in 1.." + std::to_string(jointCount()));
     }
     return i;
   }
   int checkLink(int i) const {
-    if (i < 0 || i > dof()) {
-      throw std::out_of_range("link index " + std::to_string(i) + " is not in 0.." + std::to_string(dof()));
+    if (i < 0 || i > jointCount()) {
+      throw std::out_of_range("link index " + std::to_string(i) + " is not in 0.." + std::to_string(jointCount()));
     }
     return i;
   }
-  static int findName(const std::vector<std::string>& names, const std::string& name, const char* what,
-                      int first) {
-    for (int i = first; i < static_cast<int>(names.size()); ++i) {
-      if (names[i] == name) return i;
+  int findName(const std::string& name, std::string detail::JointDescription<Scalar>::*field, const char* what,
+               int first) const {
+    for (int i = first; i < static_cast<int>(joints_.size()); ++i) {
+      if (joints_[i].*field == name) return i;
     }
     throw std::invalid_argument(std::string("no ") + what + " named '" + name + "'");
   }
 
-  // Every vector has n + 1 entries, entry i for joint/link i; entry 0 is the base
-  // (its joint entries are unused).
-  std::vector<std::string> joint_names_;
-  std::vector<std::string> link_names_;
-  std::vector<JointType> types_;
-  std::vector<int> parents_;
-  std::vector<Placement<Scalar>> placements_;
-  std::vector<Vector3<Scalar>> axes_;
-  std::vector<Inertial<Scalar>> inertials_;
-  std::vector<Placement<Scalar>> description_frames_;
-  std::vector<std::optional<Rotor<Scalar>>> rotors_;
-  std::vector<std::optional<JointLimits<Scalar>>> limits_;
+  // Entry i for joint and link i; entry 0 is the base (its joint fields are unused).
+  std::vector<detail::JointDescription<Scalar>> joints_;
   std::vector<Frame<Scalar>> frames_;
   std::vector<AugmentedLink<Scalar>> augmented_;
   std::vector<std::vector<int>> carried_;
   std::vector<detail::JointRecord<Scalar>> records_;
-  std::vector<detail::CarriedSpin<Scalar>> carried_spins_;
+  std::vector<detail::RotorRecord<Scalar>> rotor_records_;
+  int nq_ = 0, nv_ = 0;
   Vector3<Scalar> gravity_ = Vector3<Scalar>(Scalar(0), Scalar(0), Scalar(-9.81));
 };
 

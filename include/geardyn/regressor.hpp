@@ -5,6 +5,7 @@
 #pragma once
 
 #include "geardyn/builder.hpp"
+#include "geardyn/configuration.hpp"
 #include "geardyn/data.hpp"
 #include "geardyn/dynamics.hpp"
 #include "geardyn/model.hpp"
@@ -27,7 +28,7 @@ namespace geardyn {
 /// of augmented link i (eqs 21, 27) in frame i about the origin of frame i — which lies on
 /// joint i, as the paper's origin of frame i-1 does — and I_m,i of rotor i (0 without one).
 template <class Scalar> VectorX<Scalar> parameters(const Model<Scalar>& model) {
-  const int n = model.dof();
+  const int n = model.jointCount();
   VectorX<Scalar> pi(kParametersPerJoint * n);
   for (int i = 1; i <= n; ++i) {
     const AugmentedLink<Scalar>& link = model.augmentedLink(i);
@@ -46,7 +47,7 @@ template <class Scalar> std::vector<std::string> parameterNames(const Model<Scal
   static const char* const kNames[kParametersPerJoint] = {"m",   "mx",  "my",  "mz",  "Ixx", "Ixy",
                                                           "Ixz", "Iyy", "Iyz", "Izz", "Im"};
   std::vector<std::string> names;
-  for (int i = 1; i <= model.dof(); ++i) {
+  for (int i = 1; i <= model.jointCount(); ++i) {
     for (const char* name : kNames) names.push_back(name + std::to_string(i));
   }
   return names;
@@ -60,7 +61,7 @@ template <class Scalar> std::vector<std::string> parameterNames(const Model<Scal
 /// physical (checked as ModelBuilder checks a link), a negative I_m, or an I_m for a joint
 /// without a rotor; the message names the joint or link.
 template <class Scalar> Model<Scalar> withParameters(const Model<Scalar>& model, const VectorX<Scalar>& parameters) {
-  const int n = model.dof();
+  const int n = model.jointCount();
   if (parameters.size() != kParametersPerJoint * n) {
     throw std::invalid_argument("withParameters: the parameter vector has " + std::to_string(parameters.size()) +
                                 " entries, expected " + std::to_string(kParametersPerJoint * n) + " (11 per joint)");
@@ -81,14 +82,14 @@ template <class Scalar> Model<Scalar> withParameters(const Model<Scalar>& model,
     augmented.com = massless ? Vector3<Scalar>::Zero() : Vector3<Scalar>(augmented.first_moment / augmented.mass);
     augmented.inertia_com = augmented.inertia_origin - augmented.mass * (augmented.com.squaredNorm() * Matrix3<Scalar>::Identity() -
                                                                          augmented.com * augmented.com.transpose());
-    Inertial<Scalar>& inertial = out.inertials_[i];
+    Inertial<Scalar>& inertial = out.joints_[i].inertial;
     inertial.mass = augmented.mass;
     inertial.com = augmented.com;
     inertial.inertia = augmented.inertia_com;
     ModelBuilder<Scalar>::checkInertial(inertial, "withParameters: " + link);
 
     const Scalar& rotor_inertia = p[static_cast<int>(Parameter::RotorInertia)];
-    auto& rotor = out.rotors_[i];
+    auto& rotor = out.joints_[i].rotor;
     if (!(detail::plainValue(rotor_inertia) >= 0) || !std::isfinite(detail::plainValue(rotor_inertia))) {
       throw std::invalid_argument("withParameters: " + joint + ": rotor inertia Im" + std::to_string(i) +
                                   " must be finite and >= 0");
@@ -125,33 +126,30 @@ const MatrixX<Scalar>& regressor(const Model<Scalar>& model, Data<Scalar>& data,
                                  const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<A>& ddq,
                                  RotorModel rotor_model = RotorModel::Complete) {
   detail::checkMotion(model, data, q, dq, ddq, "regressor");
-  const int n = model.dof();
+  const int n = model.jointCount();
   const auto& joints = model.jointRecords();
-  const auto& spins = model.carriedSpins();
+  const auto& rotors = model.rotorRecords();
+  const Matrix6X<Scalar>& S = data.motion_subspace;
   MatrixX<Scalar>& Y = data.regressor;
   Y.setZero();
 
+  detail::placeLinks(model, data, q, detail::kSubspaces);  // frame i and S_i in the world
   data.omega[0].setZero();
   data.domega[0].setZero();
   data.ddp[0] = -model.gravity();
-  data.world[0] = Placement<Scalar>();
   for (int i = 1; i <= n; ++i) {
     const detail::JointRecord<Scalar>& joint = joints[i];
-    data.rotation[i] = detail::jointRotation(joint, Scalar(q[i - 1]));
-    data.translation[i] = detail::jointTranslation(joint, Scalar(q[i - 1]));
-    detail::propagateMotion(joint, data, i, Scalar(dq[i - 1]), Scalar(ddq[i - 1]));  // (40)–(43)
+    detail::propagateMotion(joint, data, i, dq, ddq);  // (40)–(43)
     const Vector3<Scalar>& omega = data.omega[i];
     const Vector3<Scalar>& domega = data.domega[i];
     const Vector3<Scalar>& ddp = data.ddp[i];
-
-    detail::placeInBase(joint, data, i);  // frame i and joint i's axis S_i in the base frame
     const Placement<Scalar>& world = data.world[i];
 
     // The wrench [f; μ] of augmented link i alone, about the origin of frame i, per unit
     // parameter: f = m p̈ + ω̇ × h + ω × (ω × h) = m p̈ + G h (35, 44) and
     // μ = Î ω̇ + ω × Î ω + h × p̈ (38). Column k of `inertia_moment` is μ for Î = E_k, the
     // symmetric unit tensor of entry k (xx, xy, xz, yy, yz, zz).
-    const Matrix3<Scalar> G = detail::skew(domega) + detail::skew(omega) * detail::skew(omega);
+    const Matrix3<Scalar> G = spatial::skew(domega) + spatial::skew(omega) * spatial::skew(omega);
     Eigen::Matrix<Scalar, 3, 6> inertia_moment;
     static constexpr int kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
     for (int k = 0; k < 6; ++k) {
@@ -164,45 +162,46 @@ const MatrixX<Scalar>& regressor(const Model<Scalar>& model, Data<Scalar>& data,
       inertia_moment.col(k) = E_domega + omega.cross(E_omega);
     }
 
-    // Joint j = i and each ancestor takes the share [v; w]ᵀ [f; μ], with [w; v] its axis S_j
-    // seen from the origin p_i of frame i, in frame i: w = a_j and v = a_j × (p_i − p_j) for a
-    // revolute axis, w = 0 and v = a_j for a prismatic one (for j = i, a_i in frame i is
-    // joint i's axis and p_i lies on it). A rotor s carried by link i adds its spin moment
-    // k_r,s (q̈_s z_m + q̇_s ω_i × z_m) per unit I_m,s (eq 38's last terms) to every revolute share.
+    // Each column c of joint i and of its ancestors takes the share [v; w]ᵀ [f; μ], with
+    // [v; w] its motion S_c seen at the origin p_i of frame i, in frame i: w = a and
+    // v = a × (p_i − p_j) for a revolute axis a through p_j, w = 0 and v = a for a prismatic
+    // one (for a joint i of one velocity, a is joint i's axis in frame i and p_i lies on it).
+    // A rotor s carried by link i adds its spin moment k_r,s (q̈_s z_m + q̇_s ω_i × z_m) per
+    // unit I_m,s (eq 38's last terms) to every share that turns (w ≠ 0).
     const Matrix3<Scalar> to_frame_i = world.rotation.transpose();
     for (int j = i; j > 0; j = joints[j].parent) {
-      const bool revolute = joints[j].type == JointType::Revolute;
-      Vector3<Scalar> v = Vector3<Scalar>::Zero(), w = Vector3<Scalar>::Zero();
-      const auto S = data.motion_subspace.col(j);
-      if (j == i) {
-        (revolute ? w : v) = joint.axis;
-      } else {
-        w = to_frame_i * S.template head<3>();
-        v = to_frame_i * (S.template tail<3>() + S.template head<3>().cross(world.translation));
-      }
-      auto row = Y.row(j - 1).template segment<kParametersPerJoint - 1>(parameterIndex(i, Parameter::Mass));
-      row[0] = v.dot(ddp);
-      row.template segment<3>(1) = G.transpose() * v + ddp.cross(w);
-      if (!revolute) continue;
-      row.template segment<6>(4) = inertia_moment.transpose() * w;
-      if (rotor_model != RotorModel::Complete) continue;
-      for (int k = joint.carried_begin; k < joint.carried_end; ++k) {
-        const detail::CarriedSpin<Scalar>& spin = spins[k];
-        const Scalar k_r = joints[spin.joint].gear_ratio;
-        const Vector3<Scalar> moment = k_r * (ddq[spin.joint - 1] * spin.axis + dq[spin.joint - 1] * omega.cross(spin.axis));
-        Y(j - 1, parameterIndex(spin.joint, Parameter::RotorInertia)) += w.dot(moment);
+      for (int c = joints[j].idx_v; c < joints[j].idx_v + joints[j].nv; ++c) {
+        const bool turns = joints[j].type == JointType::Revolute ||
+                           (joints[j].type == JointType::FreeFlyer && c - joints[j].idx_v >= 3);
+        Vector3<Scalar> v = Vector3<Scalar>::Zero(), w = Vector3<Scalar>::Zero();
+        if (j == i && joint.nv == 1) {
+          (turns ? w : v) = joint.axis;
+        } else {
+          w = to_frame_i * S.col(c).template tail<3>();
+          v = to_frame_i * (S.col(c).template head<3>() + S.col(c).template tail<3>().cross(world.translation));
+        }
+        auto row = Y.row(c).template segment<kParametersPerJoint - 1>(parameterIndex(i, Parameter::Mass));
+        row[0] = v.dot(ddp);
+        row.template segment<3>(1) = G.transpose() * v + ddp.cross(w);
+        if (!turns) continue;
+        row.template segment<6>(4) = inertia_moment.transpose() * w;
+        if (rotor_model != RotorModel::Complete) continue;
+        for (int k = joint.carried_begin; k < joint.carried_end; ++k) {
+          const detail::RotorRecord<Scalar>& rotor = rotors[k];
+          const Vector3<Scalar> moment =
+              rotor.gear_ratio * (ddq[rotor.idx_v] * rotor.axis + dq[rotor.idx_v] * omega.cross(rotor.axis));
+          Y(c, parameterIndex(rotor.joint, Parameter::RotorInertia)) += w.dot(moment);
+        }
       }
     }
   }
 
-  // Rotor i's own term of (39): k_r,i ω̇_m,iᵀ z_m,i = k_r,i² q̈_i + k_r,i z_m,iᵀ ω̇_M (45).
+  // Each rotor's own term of (39): k_r ω̇_mᵀ z_m = k_r² q̈_j + k_r z_mᵀ ω̇_M (45).
   if (rotor_model == RotorModel::Rigid) return Y;
-  for (int i = 1; i <= n; ++i) {
-    const detail::JointRecord<Scalar>& joint = joints[i];
-    if (joint.rotor_mount < 0) continue;
-    Scalar own = joint.gear_ratio * joint.gear_ratio * ddq[i - 1];
-    if (rotor_model == RotorModel::Complete) own += joint.gear_ratio * joint.rotor_axis.dot(data.domega[joint.rotor_mount]);
-    Y(i - 1, parameterIndex(i, Parameter::RotorInertia)) += own;
+  for (const detail::RotorRecord<Scalar>& rotor : rotors) {
+    Scalar own = rotor.gear_ratio * rotor.gear_ratio * ddq[rotor.idx_v];
+    if (rotor_model == RotorModel::Complete) own += rotor.gear_ratio * rotor.axis.dot(data.domega[rotor.mount]);
+    Y(rotor.idx_v, parameterIndex(rotor.joint, Parameter::RotorInertia)) += own;
   }
   return Y;
 }
@@ -242,20 +241,18 @@ template <class Scalar> struct BaseParameters {
 
 namespace detail {
 
-/// q, q̇, q̈ drawn as BaseParameterOptions describes.
+/// q, q̇, q̈ drawn as BaseParameterOptions describes: q by randomConfiguration, q̇ and q̈
+/// uniform in [−2, 2].
 template <class Scalar>
 void randomState(const Model<Scalar>& model, std::mt19937& rng, VectorX<Scalar>& q, VectorX<Scalar>& dq,
                  VectorX<Scalar>& ddq) {
-  const auto uniform = [&rng](double low, double high) { return Scalar(std::uniform_real_distribution<double>(low, high)(rng)); };
-  for (int i = 1; i <= model.dof(); ++i) {
-    double low = model.jointType(i) == JointType::Revolute ? -M_PI : -1.0, high = -low;
-    if (const auto& limits = model.limits(i)) {
-      if (std::isfinite(double(plainValue(limits->lower)))) low = double(plainValue(limits->lower));
-      if (std::isfinite(double(plainValue(limits->upper)))) high = double(plainValue(limits->upper));
+  for (int i = 1; i <= model.jointCount(); ++i) {
+    randomCoordinates(model, i, rng, q);
+    const JointCoordinates& c = model.coordinates(i);
+    for (int k = c.idx_v; k < c.idx_v + c.nv; ++k) {
+      dq[k] = Scalar(std::uniform_real_distribution<double>(-2, 2)(rng));
+      ddq[k] = Scalar(std::uniform_real_distribution<double>(-2, 2)(rng));
     }
-    q[i - 1] = uniform(low, high);
-    dq[i - 1] = uniform(-2, 2);
-    ddq[i - 1] = uniform(-2, 2);
   }
 }
 
@@ -289,7 +286,7 @@ std::string combination(const std::vector<std::pair<Scalar, std::string>>& terms
 template <class Scalar>
 BaseParameters<Scalar> baseParameters(const Model<Scalar>& model, const BaseParameterOptions& options = {}) {
   using std::sqrt;
-  const int n = model.dof(), p = kParametersPerJoint * n;
+  const int n = model.nv(), p = kParametersPerJoint * model.jointCount();
   if (!options.free.empty() && static_cast<int>(options.free.size()) != p) {
     throw std::invalid_argument("baseParameters: options.free has " + std::to_string(options.free.size()) +
                                 " entries, expected " + std::to_string(p) + " (11 per joint)");
@@ -301,7 +298,7 @@ BaseParameters<Scalar> baseParameters(const Model<Scalar>& model, const BasePara
   Data<Scalar> data(model);
   MatrixX<Scalar> W(n * options.samples, p);
   std::mt19937 rng(options.seed);
-  VectorX<Scalar> q(n), dq(n), ddq(n);
+  VectorX<Scalar> q(model.nq()), dq(n), ddq(n);
   for (int s = 0; s < options.samples; ++s) {
     detail::randomState(model, rng, q, dq, ddq);
     W.middleRows(s * n, n) = regressor(model, data, q, dq, ddq, options.rotor_model);
@@ -365,7 +362,7 @@ template <class Scalar> struct Sample {
 
 /// The settings of identify.
 template <class Scalar> struct IdentificationOptions {
-  /// n weights, one per joint, multiplying that joint's equations (e.g. 1/σ_j for joint
+  /// nv weights, one per velocity (one per joint without a floating base), multiplying that row's equations (e.g. 1/σ_j for joint
   /// j's torque noise σ_j: weighted least squares). Empty: all 1.
   VectorX<Scalar> joint_weights;
 };
@@ -395,15 +392,15 @@ Identification<Scalar> identify(const Model<Scalar>& model, const BaseParameters
                                 const std::vector<Sample<Scalar>>& samples,
                                 const IdentificationOptions<Scalar>& options = {}) {
   using std::sqrt;
-  const int n = model.dof(), r = base.count();
-  if (base.K.cols() != kParametersPerJoint * n) {
+  const int n = model.nv(), r = base.count();
+  if (base.K.cols() != kParametersPerJoint * model.jointCount()) {
     throw std::invalid_argument("identify: the base parameters were made for a model with " +
                                 std::to_string(base.K.cols() / kParametersPerJoint) + " joints, this model has " +
-                                std::to_string(n));
+                                std::to_string(model.jointCount()));
   }
   if (options.joint_weights.size() != 0 && options.joint_weights.size() != n) {
     throw std::invalid_argument("identify: " + std::to_string(options.joint_weights.size()) +
-                                " joint weights, expected " + std::to_string(n));
+                                " joint weights, expected " + std::to_string(n) + " (one per velocity)");
   }
   const int rows = n * static_cast<int>(samples.size());
   if (rows <= r) {
@@ -421,8 +418,9 @@ Identification<Scalar> identify(const Model<Scalar>& model, const BaseParameters
     const std::pair<const char*, const VectorX<Scalar>*> vectors[] = {
         {"q", &sample.q}, {"dq", &sample.dq}, {"ddq", &sample.ddq}, {"tau", &sample.tau}};
     for (const auto& [label, vector] : vectors) {
-      detail::checkVector<Scalar>(*vector, n, name.c_str(), label);
-      for (Eigen::Index k = 0; k < n; ++k) {
+      if (vector == &sample.q) detail::checkConfiguration(model, *vector, name.c_str());
+      else detail::checkVector<Scalar>(*vector, n, name.c_str(), label);
+      for (Eigen::Index k = 0; k < vector->size(); ++k) {
         if (!std::isfinite(double(detail::plainValue((*vector)[k])))) {
           throw std::invalid_argument(name + ": " + label + "[" + std::to_string(k) + "] is not finite");
         }

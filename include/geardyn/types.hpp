@@ -22,8 +22,29 @@ template <class Scalar> using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Ei
 /// moment about the origin of frame i, both in frame i (Pinocchio's order: linear first).
 template <class Scalar> using Wrenches = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>;
 
-/// Joint i is revolute (q_i = θ_i, rad) or prismatic (q_i = d_i, m).
-enum class JointType { Revolute, Prismatic };
+/// The kind of joint i.
+enum class JointType {
+  /// A rotation q_i = θ_i (rad) about the joint axis: one coordinate, one velocity.
+  Revolute,
+  /// A translation q_i = d_i (m) along the joint axis: one coordinate, one velocity.
+  Prismatic,
+  /// The floating base (Pinocchio's JointModelFreeFlyer): joint 1, from the world (link 0)
+  /// to the trunk (link 1). Seven coordinates [x y z qx qy qz qw]: the trunk's origin in the
+  /// world and the unit quaternion of its orientation (trunk to world); six velocities
+  /// [v; ω], the linear velocity of the trunk's origin and the angular velocity, both in
+  /// the trunk's frame; accelerations their time derivatives; generalised forces
+  /// [f; n], the force and the moment about the trunk's origin, in the trunk's frame.
+  FreeFlyer,
+};
+
+/// Where joint i's coordinates sit in q and its velocities in q̇, q̈ and τ (Pinocchio's
+/// idx_q, nq, idx_v, nv): q.segment(idx_q, nq), q̇.segment(idx_v, nv).
+struct JointCoordinates {
+  int idx_q = 0;
+  int nq = 1;
+  int idx_v = 0;
+  int nv = 1;
+};
 
 /// Which rotor dynamics an algorithm includes.
 enum class RotorModel {

@@ -136,7 +136,7 @@ struct Comparison {
 };
 
 Comparison compareRotorModels(const Model<double>& model, const std::vector<SampleRange>& ranges) {
-  const int n = model.dof();
+  const int n = model.nv();
   Data<double> data(model);
   Uniform uniform(info_seed);
   Comparison result{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
@@ -178,14 +178,14 @@ std::string quotedList(const std::vector<std::string>& names) {
 /// The moving joints of `model` by name: their numbers 1..n.
 std::map<std::string, int> jointNumbers(const Model<double>& model) {
   std::map<std::string, int> numbers;
-  for (int i = 1; i <= model.dof(); ++i) numbers.emplace(model.jointName(i), i);
+  for (int i = 1; i <= model.jointCount(); ++i) numbers.emplace(model.jointName(i), i);
   return numbers;
 }
 
 /// The names of the moving joints of `model`, in model order.
 std::vector<std::string> jointNames(const Model<double>& model) {
   std::vector<std::string> names;
-  for (int i = 1; i <= model.dof(); ++i) names.push_back(model.jointName(i));
+  for (int i = 1; i <= model.jointCount(); ++i) names.push_back(model.jointName(i));
   return names;
 }
 
@@ -203,7 +203,7 @@ std::vector<int> selectJoints(const std::string& command, const Model<double>& m
                               const std::optional<std::vector<std::string>>& joints) {
   std::vector<int> selected;
   if (!joints) {
-    for (int i = 1; i <= model.dof(); ++i) selected.push_back(i);
+    for (int i = 1; i <= model.jointCount(); ++i) selected.push_back(i);
     return selected;
   }
   const std::map<std::string, int> numbers = jointNumbers(model);
@@ -312,7 +312,7 @@ const urdf::GroupState& groupState(const ModelRequest& request, const urdf::Load
 /// limits: `held[i]` if a --hold set joint i, else it is at 0 by default.
 void warnHeldOutsideLimits(const Model<double>& model, const std::vector<int>& read, const Eigen::VectorXd& q,
                            const std::vector<bool>& held, std::ostream& warnings) {
-  for (int i = 1; i <= model.dof(); ++i) {
+  for (int i = 1; i <= model.jointCount(); ++i) {
     const auto range = positionRange(model, i);
     if (!range || std::find(read.begin(), read.end(), i) != read.end()) continue;
     if (q[i - 1] >= range->first && q[i - 1] <= range->second) continue;
@@ -330,7 +330,7 @@ void warnHeldOutsideLimits(const Model<double>& model, const std::vector<int>& r
 /// ignored joints and about held positions outside the joint limits.
 Eigen::VectorXd heldPositions(const TorquesRequest& request, const Model<double>& model,
                               const urdf::LoadReport& report, const std::vector<int>& read, std::ostream& warnings) {
-  const int n = model.dof();
+  const int n = model.nv();
   Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
   if (!request.holds.empty() && !request.joints) {
     throw UsageError("torques",
@@ -451,7 +451,7 @@ void info(const ModelRequest& request, std::ostream& out, std::ostream& warnings
   urdf::LoadReport report;
   const Model<double> model = load(request, report, warnings);
   const std::string& model_path = request.path;
-  const int n = model.dof();
+  const int n = model.nv();
 
   out << "Model " << model_path << ": " << n << " moving joints, base link '" << model.linkName(0)
       << "', gravity " << text(model.gravity()) << " m/s^2 in the base frame\n\n";
@@ -543,7 +543,7 @@ void torques(const TorquesRequest& request, std::istream& standard_input, std::o
   urdf::LoadReport report;
   const Model<double> loaded = load(request.model, report, warnings);
   const Model<double> model = request.gravity ? loaded.withGravity(*request.gravity) : loaded;
-  const int n = model.dof();
+  const int n = model.nv();
   const std::vector<int> read = selectJoints("torques", model, request.model.path, request.joints);
   std::array<Eigen::VectorXd, 3> state{heldPositions(request, model, report, read, warnings), Eigen::VectorXd::Zero(n),
                                        Eigen::VectorXd::Zero(n)};

@@ -154,7 +154,7 @@ class Loader {
     LoadReport out;
     out.warnings = diagnostics_.warnings();
     for (const Diagnostic& warning : srdf_diagnostics.warnings()) out.warnings.push_back(warning);
-    for (int i = 1; i <= model->dof(); ++i) {
+    for (int i = 1; i <= model->jointCount(); ++i) {
       const auto& dynamics = index_.joints.at(model->jointName(i)).dynamics;
       if (dynamics) out.dynamics.push_back(*dynamics);
     }

@@ -177,7 +177,7 @@ void expectTorques(const geardyn::Model<double>& model, RotorModel mode, const s
     }
     return -1;
   };
-  const int n = model.dof();
+  const int n = model.nv();
   const int time = column("t");
   Strings expected_header;
   if (time >= 0) expected_header.push_back("t");
@@ -211,7 +211,7 @@ Strings rneaText(const geardyn::Model<double>& model, RotorModel mode, const Eig
   geardyn::Data<double> data(model);
   const Eigen::VectorXd& tau = geardyn::rnea(model, data, q, dq, ddq, mode);
   Strings out;
-  for (int j = 0; j < model.dof(); ++j) {
+  for (int j = 0; j < model.nv(); ++j) {
     char text[32];
     std::snprintf(text, sizeof text, "%.17g", tau[j]);
     out.push_back(text);
@@ -321,7 +321,7 @@ TEST_P(Bundled, InfoListsTheModelAndIsReproducible) {
   // Each joint in model order, in each of the four tables.
   std::size_t at = 0;
   for (int table = 0; table < 4; ++table) {
-    for (int i = 1; i <= model.dof(); ++i) {
+    for (int i = 1; i <= model.jointCount(); ++i) {
       const std::string name = table == 2 ? model.linkName(i) : model.jointName(i);
       const std::size_t found = result.out.find("  " + std::to_string(i) + "  " + name + " ", at);
       ASSERT_NE(found, std::string::npos) << "table " << table << ": " << i << " " << name;
@@ -334,7 +334,7 @@ TEST_P(Bundled, InfoListsTheModelAndIsReproducible) {
 TEST_P(Bundled, TemplatePipedIntoTorquesGivesTheZeroStateTorques) {
   const std::string model_path = modelPath(GetParam());
   const geardyn::Model<double> model = geardyn::urdf::loadFile(model_path);
-  const int n = model.dof();
+  const int n = model.nv();
   const Outcome states = run({"template", model_path});
   ASSERT_EQ(states.status, 0) << states.err;
   EXPECT_EQ(states.err, "");

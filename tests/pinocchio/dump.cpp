@@ -50,7 +50,7 @@ std::string oneLine(std::string text) {
 Model<double> withoutRotors(const Model<double>& model) {
   geardyn::ModelBuilder<double> builder(model.linkName(0));
   builder.acceptUnrealisableInertias();
-  for (int i = 1; i <= model.dof(); ++i) {
+  for (int i = 1; i <= model.jointCount(); ++i) {
     builder.addJoint(model.jointType(i), model.parent(i), model.placement(i), model.axis(i), model.linkInertial(i),
                      model.jointName(i), model.linkName(i));
   }
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
       std::printf("warning %s\n", oneLine(warning.text()).c_str());
     }
     const Model<double> bare = withoutRotors(model);
-    const int n = model.dof();
+    const int n = model.nv();
     const Eigen::Vector3d& g = model.gravity();
     std::printf("gravity %.17g %.17g %.17g\ndof %d\n", g.x(), g.y(), g.z(), n);
     for (int i = 1; i <= n; ++i) {

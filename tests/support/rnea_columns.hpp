@@ -9,13 +9,13 @@ namespace geardyn_test {
 
 inline Eigen::VectorXd gravityByRnea(const geardyn::Model<double>& model, const Eigen::VectorXd& q) {
   geardyn::Data<double> data(model);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.dof());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv());
   return geardyn::rnea(model, data, q, zero, zero);
 }
 
 inline Eigen::MatrixXd massMatrixByRnea(const geardyn::Model<double>& model, const Eigen::VectorXd& q,
                                         geardyn::RotorModel rotor_model = geardyn::RotorModel::Complete) {
-  const int n = model.dof();
+  const int n = model.nv();
   const geardyn::Model<double> weightless = model.withGravity(Eigen::Vector3d::Zero());
   geardyn::Data<double> data(weightless);
   Eigen::MatrixXd B(n, n);
@@ -30,7 +30,7 @@ inline Eigen::VectorXd velocityTermsByRnea(const geardyn::Model<double>& model, 
                                            geardyn::RotorModel rotor_model = geardyn::RotorModel::Complete) {
   const geardyn::Model<double> weightless = model.withGravity(Eigen::Vector3d::Zero());
   geardyn::Data<double> data(weightless);
-  return geardyn::rnea(weightless, data, q, dq, Eigen::VectorXd::Zero(model.dof()), rotor_model);
+  return geardyn::rnea(weightless, data, q, dq, Eigen::VectorXd::Zero(model.nv()), rotor_model);
 }
 
 }  // namespace geardyn_test

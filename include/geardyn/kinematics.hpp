@@ -1,0 +1,188 @@
+/// @file
+/// The one kinematics layer of every algorithm: each joint kind's motion (its placement
+/// at q and its motion subspace S), and the forward pass that places every link in its
+/// parent's frame and, when asked, in the world with its joint's motion subspace there.
+#pragma once
+
+#include "geardyn/data.hpp"
+#include "geardyn/model.hpp"
+#include "geardyn/spatial.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace geardyn {
+namespace detail {
+
+/// Keeps a parameter out of template argument deduction (std::type_identity of C++20).
+template <class T> struct NonDeduced { using type = T; };
+
+template <class Scalar, class Derived>
+void checkVector(const Eigen::MatrixBase<Derived>& v, int n, const char* function, const char* name,
+                 const char* meaning = "nv, the model's degrees of freedom") {
+  static_assert(std::is_same<typename Derived::Scalar, Scalar>::value,
+                "the vector's scalar type must be the model's scalar type");
+  if (v.cols() != 1 || v.rows() != n) {
+    throw std::invalid_argument(std::string(function) + ": " + name + " has size " + std::to_string(v.rows()) +
+                                "x" + std::to_string(v.cols()) + ", expected " + std::to_string(n) + "x1 (" +
+                                meaning + ")");
+  }
+}
+
+template <class Scalar> void checkData(const Model<Scalar>& model, const Data<Scalar>& data, const char* function) {
+  if (data.joint_count != model.jointCount() || data.nq != model.nq() || data.nv != model.nv()) {
+    throw std::invalid_argument(std::string(function) + ": data was made for a model with " +
+                                std::to_string(data.joint_count) + " joints (nq " + std::to_string(data.nq) +
+                                ", nv " + std::to_string(data.nv) + "), this model has " +
+                                std::to_string(model.jointCount()) + " (nq " + std::to_string(model.nq()) + ", nv " +
+                                std::to_string(model.nv()) + ")");
+  }
+}
+
+template <class Scalar, class Q>
+void checkConfiguration(const Model<Scalar>& model, const Eigen::MatrixBase<Q>& q, const char* function) {
+  checkVector<Scalar>(q, model.nq(), function, "q", "nq, the model's configuration size");
+}
+
+template <class Scalar, class Q, class V, class A>
+void checkMotion(const Model<Scalar>& model, const Data<Scalar>& data, const Eigen::MatrixBase<Q>& q,
+                 const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<A>& ddq, const char* function) {
+  checkData(model, data, function);
+  checkConfiguration(model, q, function);
+  checkVector<Scalar>(dq, model.nv(), function, "dq");
+  checkVector<Scalar>(ddq, model.nv(), function, "ddq");
+}
+
+/// R^{λ(i)}_i(q_i) of a revolute joint: the joint's placement followed by a rotation q about
+/// its axis (a few products for an axis along x, y or z; Rodrigues' formula otherwise).
+template <class Scalar> Matrix3<Scalar> revoluteRotation(const JointRecord<Scalar>& joint, const Scalar& q) {
+  using std::cos;
+  using std::sin;
+  const Scalar c = cos(q);
+  const Scalar s = sin(q);
+  const Matrix3<Scalar>& R0 = joint.rotation;
+  Matrix3<Scalar> R;
+  if (joint.axis_kind != AxisKind::General) {
+    // Rotation about e_k: the column k stays, the two others turn in their plane.
+    const int k = static_cast<int>(joint.axis_kind), a = (k + 1) % 3, b = (k + 2) % 3;
+    const Scalar signed_s = joint.axis_sign * s;
+    R.col(k) = R0.col(k);
+    R.col(a) = c * R0.col(a) + signed_s * R0.col(b);
+    R.col(b) = c * R0.col(b) - signed_s * R0.col(a);
+    return R;
+  }
+  const Vector3<Scalar>& z = joint.axis;
+  Matrix3<Scalar> motion = (Scalar(1) - c) * z * z.transpose();
+  motion(0, 0) += c;
+  motion(1, 1) += c;
+  motion(2, 2) += c;
+  motion(0, 1) -= s * z.z();
+  motion(1, 0) += s * z.z();
+  motion(0, 2) += s * z.y();
+  motion(2, 0) -= s * z.y();
+  motion(1, 2) -= s * z.x();
+  motion(2, 1) += s * z.x();
+  R.noalias() = R0 * motion;
+  return R;
+}
+
+/// The quaternion (x y z w) of a free-flyer whose coordinates start at q[k], as an Eigen
+/// quaternion.
+template <class Scalar, class Q> Eigen::Quaternion<Scalar> freeFlyerRotation(const Eigen::MatrixBase<Q>& q, int k) {
+  return Eigen::Quaternion<Scalar>(q[k + 6], q[k + 3], q[k + 4], q[k + 5]);
+}
+
+/// Joint i's placement at q: the orientation R and origin r of frame i in the frame of its
+/// parent, for each joint kind. Revolute: R0 Rot(a, q), r0. Prismatic: R0, r0 + R0 a q. A
+/// free-flyer: r = (x, y, z) and R the rotation of the quaternion (qx, qy, qz, qw),
+/// normalised first (a quaternion of any non-zero norm stands for the same rotation).
+template <class Scalar, class Q>
+void placeJoint(const JointRecord<Scalar>& joint, const Eigen::MatrixBase<Q>& q, Matrix3<Scalar>& R,
+                Vector3<Scalar>& r) {
+  const int k = joint.idx_q;
+  switch (joint.type) {
+    case JointType::Revolute:
+      R = revoluteRotation(joint, Scalar(q[k]));
+      r = joint.translation;
+      return;
+    case JointType::Prismatic:
+      R = joint.rotation;
+      r = joint.translation + joint.rotation * (joint.axis * Scalar(q[k]));
+      return;
+    case JointType::FreeFlyer:
+      R = freeFlyerRotation<Scalar>(q, k).normalized().toRotationMatrix();
+      r = q.template segment<3>(k);
+      return;
+  }
+}
+
+/// M times joint i's axis: for an axis along e_k, ± column k of M.
+template <class Scalar> Vector3<Scalar> timesAxis(const JointRecord<Scalar>& joint, const Matrix3<Scalar>& M) {
+  if (joint.axis_kind == AxisKind::General) return M * joint.axis;
+  return joint.axis_sign * M.col(static_cast<int>(joint.axis_kind));
+}
+
+/// Joint i's motion subspace in frame i: q̇-column c (0 ≤ c < nv) of S_i, the motion of
+/// link i relative to its parent at unit rate, [0; a] revolute, [a; 0] prismatic, the unit
+/// vector e_c for a free-flyer ([v; ω] in the trunk's frame). Constant in frame i.
+template <class Scalar> Vector6<Scalar> localMotion(const JointRecord<Scalar>& joint, int c = 0) {
+  Vector6<Scalar> S = Vector6<Scalar>::Zero();
+  switch (joint.type) {
+    case JointType::Revolute: S.template tail<3>() = joint.axis; break;
+    case JointType::Prismatic: S.template head<3>() = joint.axis; break;
+    case JointType::FreeFlyer: S[c] = Scalar(1); break;
+  }
+  return S;
+}
+
+/// What placeLinks fills besides data.rotation and data.translation.
+enum Placements : unsigned {
+  kLocal = 0,
+  /// data.world: every frame in the world.
+  kWorld = 1,
+  /// data.motion_subspace: every joint's S in the world (needs kWorld).
+  kSubspaces = 2 | kWorld,
+};
+
+/// The forward kinematics pass of every algorithm, i = 1..n: frame i placed in its
+/// parent's frame (data.rotation[i], data.translation[i]) and, as `what` asks, in the world
+/// (data.world[i]) with joint i's motion subspace there, data.motion_subspace's columns
+/// idx_v..idx_v+nv: [p × a; a] for a revolute axis a through the origin p of frame i, [a; 0] for a prismatic one, and for a free-flyer the trunk's
+/// six unit motions [R e_k; 0], [p × R e_k; R e_k] (about the world's origin, in its axes).
+template <class Scalar, class Q>
+void placeLinks(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q, unsigned what) {
+  const auto& joints = model.jointRecords();
+  data.world[0] = Placement<Scalar>();
+  for (int i = 1; i <= model.jointCount(); ++i) {
+    const JointRecord<Scalar>& joint = joints[i];
+    placeJoint(joint, q, data.rotation[i], data.translation[i]);
+    if (!(what & kWorld)) continue;
+    const Placement<Scalar>& parent = data.world[joint.parent];
+    Placement<Scalar>& pose = data.world[i];
+    pose.rotation.noalias() = parent.rotation * data.rotation[i];
+    pose.translation.noalias() = parent.rotation * data.translation[i];
+    pose.translation += parent.translation;
+    if ((what & kSubspaces) != kSubspaces) continue;
+    auto S = data.motion_subspace.middleCols(joint.idx_v, joint.nv);
+    switch (joint.type) {
+      case JointType::Revolute: {
+        const Vector3<Scalar> axis = timesAxis(joint, pose.rotation);
+        S.col(0) << pose.translation.cross(axis), axis;
+        break;
+      }
+      case JointType::Prismatic:
+        S.col(0) << timesAxis(joint, pose.rotation), Vector3<Scalar>::Zero();
+        break;
+      case JointType::FreeFlyer:
+        for (int k = 0; k < 3; ++k) {
+          S.col(k) << pose.rotation.col(k), Vector3<Scalar>::Zero();
+          S.col(3 + k) << pose.translation.cross(pose.rotation.col(k)), pose.rotation.col(k);
+        }
+        break;
+    }
+  }
+}
+
+}  // namespace detail
+}  // namespace geardyn
