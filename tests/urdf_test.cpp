@@ -573,10 +573,11 @@ TEST(UrdfErrors, FileAndXml) {
 
 TEST(UrdfErrors, UnsupportedStructures) {
   expectError(edited("name=\"slide\" type=\"prismatic\"", "name=\"slide\" type=\"floating\""),
-              "joint 'slide' is floating: only revolute, continuous, prismatic and fixed joints are supported");
+              "joint 'slide' is floating: only a floating joint from the root link is supported, and its parent is "
+              "'l1', not the root 'world'");
   expectError(edited("name=\"slide\" type=\"prismatic\"", "name=\"slide\" type=\"planar\""), "joint 'slide' is planar");
   expectError(edited("name=\"slide\" type=\"prismatic\"", "name=\"slide\" type=\"hinge\""),
-              "joint 'slide' has an unknown type 'hinge' (revolute, continuous, prismatic or fixed)");
+              "joint 'slide' has an unknown type 'hinge' (revolute, continuous, prismatic, fixed or floating)");
   expectError(withTransmission("<drake:joint name=\"ball\" type=\"ball\"/>"),
               "<drake:joint name='ball' type='ball'>: Drake's custom joints are not supported");
   expectError(edited("<link name=\"world\"/>", "<link name=\"world\"/><link name=\"island\"/>"),
@@ -593,6 +594,76 @@ TEST(UrdfErrors, UnsupportedStructures) {
 }
 
 // Every problem of the document in one run, each with its line.
+// kTree's `mount` (world to base, fixed) as a floating joint, at the world's origin.
+std::string floatingMount() {
+  return edited("<joint name=\"mount\" type=\"fixed\">\n    <parent link=\"world\"/><child link=\"base\"/>\n"
+                "    <origin xyz=\"0 0 0.5\" rpy=\"0 0 0.3\"/>",
+                "<joint name=\"mount\" type=\"floating\">\n    <parent link=\"world\"/><child link=\"base\"/>");
+}
+
+TEST(UrdfFloating, TheOptionAddsRootJointFromUniverseToTheRootLink) {
+  LoadReport fixed_report, floating_report;
+  const auto fixed = geardyn::urdf::loadString(kTree, "tree.urdf", {}, &fixed_report);
+  LoadOptions options;
+  options.floating_base = true;
+  const auto floating = geardyn::urdf::loadString(kTree, "tree.urdf", options, &floating_report);
+  EXPECT_EQ(fixed_report.fixed_root_mass, 20);  // `base`, fixed to `world`, stays still
+  EXPECT_EQ(floating_report.fixed_root_mass, 0);
+  ASSERT_TRUE(floating.hasFloatingBase());
+  EXPECT_FALSE(fixed.hasFloatingBase());
+  EXPECT_EQ(floating.jointCount(), 5);
+  EXPECT_EQ(floating.nq(), 11);
+  EXPECT_EQ(floating.nv(), 10);
+  EXPECT_EQ(floating.jointName(1), "root_joint");
+  EXPECT_EQ(floating.linkName(0), "universe");
+  EXPECT_EQ(floating.linkName(1), "world");
+  EXPECT_EQ(floating.frame("base").link, 1);
+  EXPECT_NEAR(floating.augmentedLink(1).mass, 20, 1e-14);
+  // At the identity pose with the trunk at rest, the joints need the fixed model's torques.
+  geardyn::Data<double> fixed_data(fixed), floating_data(floating);
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = geardyn::randomConfiguration(fixed, rng);
+    const Eigen::VectorXd dq = Eigen::VectorXd::Random(4), ddq = Eigen::VectorXd::Random(4);
+    Eigen::VectorXd q_floating = geardyn::neutral(floating), dq_floating = Eigen::VectorXd::Zero(10);
+    Eigen::VectorXd ddq_floating = Eigen::VectorXd::Zero(10);
+    q_floating.tail(4) = q;
+    dq_floating.tail(4) = dq;
+    ddq_floating.tail(4) = ddq;
+    const Eigen::VectorXd expected = geardyn::rnea(fixed, fixed_data, q, dq, ddq);
+    const Eigen::VectorXd tau = geardyn::rnea(floating, floating_data, q_floating, dq_floating, ddq_floating);
+    EXPECT_LT(geardyn_test::relativeError(tau.tail(4), expected), 1e-13);
+  }
+}
+
+TEST(UrdfFloating, AFloatingJointFromABodilessRootIsTheFreeFlyer) {
+  const auto model = geardyn::urdf::loadString(floatingMount());
+  ASSERT_TRUE(model.hasFloatingBase());
+  EXPECT_EQ(model.jointName(1), "mount");
+  EXPECT_EQ(model.linkName(0), "world");
+  EXPECT_EQ(model.linkName(1), "base");
+  EXPECT_NEAR(model.augmentedLink(1).mass, 20, 1e-14);
+}
+
+TEST(UrdfFloating, OtherFloatingJointsAreRefusedByLine) {
+  LoadOptions options;
+  options.floating_base = true;
+  const std::string xml = floatingMount();
+  const int line = lineOf(xml, "<joint name=\"mount\"");
+  expectError(xml, "robot.urdf:" + std::to_string(line) +
+                       ": joint 'mount' is floating: the document has its own floating joint; load it without the "
+                       "floating-base option",
+              options);
+  const std::string with_origin =
+      edited("<child link=\"base\"/>", "<child link=\"base\"/><origin xyz=\"0 0 1\"/>", xml);
+  expectError(with_origin, "joint 'mount' is floating: it has an <origin>");
+  const std::string heavy_world = edited("<link name=\"world\"/>",
+                                         "<link name=\"world\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" "
+                                         "ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>",
+                                         xml);
+  expectError(heavy_world, "joint 'mount' is floating: the root link 'world' has mass");
+}
+
 TEST(UrdfErrors, AllAtOnceWithTheirLines) {
   std::string xml = edited("<mass value=\"2.5\"/>", "<mass value=\"2.5kg\"/>");
   xml = edited("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 0 0\"/>", xml);

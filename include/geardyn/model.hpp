@@ -153,6 +153,17 @@ template <class Scalar> class Model {
     return findName(name, &detail::JointDescription<Scalar>::link_name, "link", 0);
   }
 
+  /// The joint numbers of `names`, a list of joint names in another order (e.g. Pinocchio's
+  /// model.names without "universe"): entry k is the geardyn joint named names[k]. Joint
+  /// orders differ on trees (docs/architecture.md); match joints by name with this.
+  /// @throws std::invalid_argument naming the first name that is no joint of the model.
+  std::vector<int> jointIndices(const std::vector<std::string>& names) const {
+    std::vector<int> indices;
+    indices.reserve(names.size());
+    for (const std::string& name : names) indices.push_back(jointIndex(name));
+    return indices;
+  }
+
   /// Limits of joint i, if it has any.
   const std::optional<JointLimits<Scalar>>& limits(int i) const { return joints_[checkJoint(i)].limits; }
   /// Every named frame: first the frame of each link 0..n (in link order, frame k is link

@@ -54,6 +54,14 @@ struct LoadOptions {
   std::string srdf;
   /// Every warning is an error: nothing that the loader would warn about loads.
   bool strict = false;
+  /// A floating base: joint 1 becomes a free-flyer named `root_joint` (as the one
+  /// Pinocchio's buildModel adds) from the world, link 0 named `universe`, to the URDF's
+  /// root link, which becomes link 1 with its inertial (Model::hasFloatingBase). Without
+  /// it, the root link is the fixed base and its inertial does not move (its mass is
+  /// reported in LoadReport::fixed_root_mass). A URDF joint of type `floating` from a
+  /// bodiless root link (such as `world`) makes the same free-flyer, keeping its name,
+  /// with or without this option.
+  bool floating_base = false;
   /// At most this many errors are reported; the last line then says how many more there were.
   int max_errors = 50;
 };
@@ -87,13 +95,19 @@ struct LoadReport {
   std::vector<JointDynamics> dynamics;
   /// The SRDF's group states, in document order.
   std::vector<GroupState> group_states;
+  /// With a fixed base: the mass of the root link and of the links fixed to it, which
+  /// stays still (0 when they have none, e.g. a `world` link). A legged robot loaded
+  /// without LoadOptions::floating_base shows its trunk's mass here.
+  double fixed_root_mass = 0;
 };
 
 /// Reads a URDF file into a Model.
 ///
-/// - The tree grows from the root link, which becomes link 0 (the fixed base). Moving
-///   joints are numbered 1..n depth-first from the root, the children of a link in the
-///   order their joints appear in the document: a serial chain keeps its order.
+/// - The tree grows from the root link, which becomes link 0 (the fixed base), or link 1
+///   over a free-flyer with LoadOptions::floating_base or a `floating` joint from a
+///   bodiless root. Moving joints are numbered depth-first from the root, the children of
+///   a link in the order their joints appear in the document: a serial chain keeps its
+///   order. Other `floating` joints, and `planar` ones, are refused.
 /// - revolute and continuous joints become revolute (continuous: no position limits),
 ///   prismatic stay prismatic; `<limit>` is kept (Model::limits). A joint with `<mimic>`
 ///   is loaded as an independent joint, with a warning (Pinocchio's default).

@@ -294,10 +294,10 @@ void checkJoints(const tinyxml2::XMLElement& robot, DocumentIndex& index, Diagno
     entry.type = attribute(*joint, "type");
     if (!kTypes.count(entry.type)) {
       diagnostics.error(*joint, owner + " has " + (entry.type.empty() ? "no type" : "an unknown type '" + entry.type + "'") +
-                                    " (revolute, continuous, prismatic or fixed)");
-    } else if (entry.type == "floating" || entry.type == "planar") {
-      diagnostics.error(*joint, owner + " is " + entry.type +
-                                    ": only revolute, continuous, prismatic and fixed joints are supported");
+                                    " (revolute, continuous, prismatic, fixed or floating)");
+    } else if (entry.type == "planar") {
+      diagnostics.error(*joint, owner + " is planar: only revolute, continuous, prismatic, fixed and (from a bodiless "
+                                        "root link) floating joints are supported");
     }
     for (auto [element_name, link] : {std::pair{"parent", &entry.parent}, std::pair{"child", &entry.child}}) {
       const auto* element = joint->FirstChildElement(element_name);

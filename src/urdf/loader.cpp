@@ -155,10 +155,11 @@ class Loader {
     out.warnings = diagnostics_.warnings();
     for (const Diagnostic& warning : srdf_diagnostics.warnings()) out.warnings.push_back(warning);
     for (int i = 1; i <= model->jointCount(); ++i) {
-      const auto& dynamics = index_.joints.at(model->jointName(i)).dynamics;
-      if (dynamics) out.dynamics.push_back(*dynamics);
+      const auto entry = index_.joints.find(model->jointName(i));  // not root_joint, which the loader adds
+      if (entry != index_.joints.end() && entry->second.dynamics) out.dynamics.push_back(*entry->second.dynamics);
     }
     out.group_states = group_states_;
+    if (!model->hasFloatingBase()) out.fixed_root_mass = masses_[0].mass;
     if (report) {
       *report = std::move(out);
     } else {
@@ -172,11 +173,19 @@ class Loader {
 
  private:
   Model<double> buildChecked() const {
-    ModelBuilder<double> builder(model_->getRoot()->name);
+    ModelBuilder<double> builder(options_.floating_base ? "universe" : model_->getRoot()->name);
     builder.acceptUnrealisableInertias();  // checkDocument warned about them, or refused them (strict)
     for (int i = 1; i <= static_cast<int>(moving_.size()); ++i) {
       const MovingJoint& moving = moving_[i - 1];
+      if (!moving.joint) {  // LoadOptions::floating_base
+        builder.addFloatingBase(masses_[i].inertial(), "root_joint", model_->getRoot()->name);
+        continue;
+      }
       const ::urdf::Joint& joint = *moving.joint;
+      if (joint.type == ::urdf::Joint::FLOATING) {
+        builder.addFloatingBase(masses_[i].inertial(), joint.name, joint.child_link_name);
+        continue;
+      }
       const JointType type = joint.type == ::urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
       builder.addJoint(type, moving.parent, moving.placement, Vector3(joint.axis.x, joint.axis.y, joint.axis.z),
                        masses_[i].inertial(), joint.name, joint.child_link_name);
@@ -306,11 +315,56 @@ class Loader {
   // Depth first from the root, the children of a link in document order: each moving
   // joint becomes the next geardyn joint, each fixed joint merges its child into the
   // geardyn link of its parent.
+  // With LoadOptions::floating_base, the free-flyer comes first (a MovingJoint without a
+  // URDF joint) and the root link is link 1. masses_[0] collects what stays on the fixed
+  // base, LoadReport::fixed_root_mass.
   void placeLinks() {
     const auto root = model_->getRoot();
-    places_[root->name] = LinkPlace();
     masses_.assign(1, MassAccumulator());
+    LinkPlace root_place;
+    if (options_.floating_base) {
+      moving_.emplace_back();
+      masses_.emplace_back();
+      root_place.link = 1;
+    }
+    places_[root->name] = root_place;
+    if (root->inertial) addInertial(root_place, *root->inertial);
     visit(*root);
+    checkFloatingJoints(*root);
+  }
+
+  void addInertial(const LinkPlace& place, const ::urdf::Inertial& in) {
+    Matrix3 inertia;
+    inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    masses_[place.link].add(in.mass, place.placement * toPlacement(in.origin), inertia);
+  }
+
+  // A `floating` joint is the free-flyer: the only moving joint of a bodiless root link,
+  // at its origin, and not on top of LoadOptions::floating_base.
+  void checkFloatingJoints(const ::urdf::Link& root) const {
+    for (std::size_t k = 0; k < moving_.size(); ++k) {
+      if (!moving_[k].joint || moving_[k].joint->type != ::urdf::Joint::FLOATING) continue;
+      const ::urdf::Joint& joint = *moving_[k].joint;
+      std::string problem;
+      if (options_.floating_base) {
+        problem = "the document has its own floating joint; load it without the floating-base option";
+      } else if (joint.parent_link_name != root.name) {
+        problem = "only a floating joint from the root link is supported, and its parent is '" +
+                  joint.parent_link_name + "', not the root '" + root.name + "'";
+      } else if (masses_[0].mass != 0) {
+        problem = "the root link '" + root.name + "' has mass, so it cannot be the world a floating joint starts from";
+      } else if (k != 0 || std::any_of(moving_.begin() + 1, moving_.end(), [](const MovingJoint& other) {
+                   return other.parent == 0;
+                 })) {
+        problem = "the root link '" + root.name + "' has other moving joints; with a floating base every joint "
+                  "descends from the floating joint's child";
+      } else if (!moving_[k].placement.translation.isZero(0) || !moving_[k].placement.rotation.isIdentity(0)) {
+        problem = "it has an <origin>: the free-flyer starts at the world's origin, give the pose in q instead";
+      }
+      if (problem.empty()) continue;
+      throw Error({{diagnostics_.source(), index_.joints.at(joint.name).element->GetLineNum(),
+                    "joint '" + joint.name + "' is floating: " + problem}});
+    }
   }
 
   void visit(const ::urdf::Link& link) {
@@ -338,12 +392,7 @@ class Loader {
       }
       places_[joint->child_link_name] = child_place;
       const auto child = model_->getLink(joint->child_link_name);
-      if (child->inertial && child_place.link != 0) {
-        const ::urdf::Inertial& in = *child->inertial;
-        Matrix3 inertia;
-        inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-        masses_[child_place.link].add(in.mass, child_place.placement * toPlacement(in.origin), inertia);
-      }
+      if (child->inertial) addInertial(child_place, *child->inertial);
       visit(*child);
     }
   }
