@@ -71,11 +71,93 @@ class TextTable {
   std::vector<std::vector<std::string>> rows_;
 };
 
-const char* typeName(JointType type) { return type == JointType::Revolute ? "revolute" : "prismatic"; }
+const char* typeName(JointType type) {
+  switch (type) {
+    case JointType::Revolute:
+      return "revolute";
+    case JointType::Prismatic:
+      return "prismatic";
+    case JointType::FreeFlyer:
+      return "free-flyer";
+  }
+  return "?";
+}
 
-/// The unit of a coordinate of a joint of this type, with `suffix` appended ("/s", "/s^2").
-std::string unit(JointType type, const char* suffix) {
-  return std::string(type == JointType::Revolute ? "rad" : "m") + suffix;
+/// The unit of a position ("rad" or "m"), with `suffix` appended ("/s", "/s^2").
+std::string unit(bool angular, const char* suffix) { return std::string(angular ? "rad" : "m") + suffix; }
+
+/// The unit of the coordinate of a revolute or prismatic joint, with `suffix` appended.
+std::string unit(JointType type, const char* suffix) { return unit(type == JointType::Revolute, suffix); }
+
+// ---- The CSV columns of a joint ----------------------------------------------------
+
+/// What a CSV column holds: a joint's positions (q:), velocities (dq:) or accelerations
+/// (ddq:) in the states, its torques (tau:) in the output of `torques`.
+enum class Quantity { Position, Velocity, Acceleration, Torque };
+
+/// The quantities of a row of the states, in the order of the columns `template` writes.
+constexpr std::array<Quantity, 3> kStateQuantities{Quantity::Position, Quantity::Velocity, Quantity::Acceleration};
+
+const char* prefix(Quantity quantity) {
+  switch (quantity) {
+    case Quantity::Position:
+      return "q:";
+    case Quantity::Velocity:
+      return "dq:";
+    case Quantity::Acceleration:
+      return "ddq:";
+    case Quantity::Torque:
+      return "tau:";
+  }
+  return "";
+}
+
+/// What follows a joint's name in its columns of `quantity`, one suffix per coordinate, in
+/// their order in q (positions: nq of them) or in q̇, q̈ and τ (nv): "" for a revolute or
+/// prismatic joint; for a free-flyer (Pinocchio's conventions) ".x" ".y" ".z" ".qx" ".qy"
+/// ".qz" ".qw" for q, ".vx" ".vy" ".vz" ".wx" ".wy" ".wz" for dq and ddq, ".fx" ".fy" ".fz"
+/// ".nx" ".ny" ".nz" for tau. The one place that names a joint's coordinates: template,
+/// torques and info all use it (docs/cli.md, "Columns").
+const std::vector<std::string>& columnSuffixes(JointType type, Quantity quantity) {
+  static const std::vector<std::string> one{""};
+  static const std::vector<std::string> pose{".x", ".y", ".z", ".qx", ".qy", ".qz", ".qw"};
+  static const std::vector<std::string> twist{".vx", ".vy", ".vz", ".wx", ".wy", ".wz"};
+  static const std::vector<std::string> wrench{".fx", ".fy", ".fz", ".nx", ".ny", ".nz"};
+  if (type != JointType::FreeFlyer) return one;
+  if (quantity == Quantity::Position) return pose;
+  return quantity == Quantity::Torque ? wrench : twist;
+}
+
+/// One column of a joint: its name and the index of its coordinate in q (positions) or in
+/// q̇, q̈, τ.
+struct JointColumn {
+  std::string name;
+  int index;
+};
+
+/// Joint i's columns of `quantity`: prefix, joint name and suffix ("q:elbow",
+/// "dq:root_joint.vx"), each with its coordinate's index (coordinates(i)).
+std::vector<JointColumn> jointColumns(const Model<double>& model, int i, Quantity quantity) {
+  const JointCoordinates& c = model.coordinates(i);
+  const bool position = quantity == Quantity::Position;
+  const std::vector<std::string>& suffixes = columnSuffixes(model.jointType(i), quantity);
+  if (static_cast<int>(suffixes.size()) != (position ? c.nq : c.nv)) {
+    throw Error("joint '" + model.jointName(i) + "' (" + typeName(model.jointType(i)) + ") has " +
+                std::to_string(position ? c.nq : c.nv) + " coordinates, the tool names " +
+                std::to_string(suffixes.size()));
+  }
+  std::vector<JointColumn> columns;
+  for (std::size_t k = 0; k < suffixes.size(); ++k) {
+    const int index = (position ? c.idx_q : c.idx_v) + static_cast<int>(k);
+    columns.push_back({prefix(quantity) + model.jointName(i) + suffixes[k], index});
+  }
+  return columns;
+}
+
+/// Whether velocity coordinate k of joint i is a rotation (rad/s; its torque in N m).
+bool angularVelocity(const Model<double>& model, int i, int k) {
+  const JointType type = model.jointType(i);
+  return type == JointType::Revolute || (type == JointType::FreeFlyer && k >= 3);
 }
 
 // ---- Sampling for the model comparison of `info` --------------------------------
@@ -95,8 +177,9 @@ class Uniform {
   std::mt19937_64 engine_;
 };
 
-/// Where the states of joint i are drawn: q in [q_low, q_high], dq in ±dq_max,
-/// ddq in ±ddq_max.
+/// Where the states of joint i are drawn: q in [q_low, q_high] (a free-flyer: each of its
+/// x, y, z; its orientation is a uniformly random rotation), each velocity in ±dq_max,
+/// each acceleration in ±ddq_max.
 struct SampleRange {
   double q_low, q_high, dq_max, ddq_max;
 };
@@ -104,23 +187,30 @@ struct SampleRange {
 inline constexpr double kUnlimitedPosition = 3.141592653589793;  // ± this without position limits
 inline constexpr double kDefaultSpeed = 2.0;                   // ± this without a velocity limit
 inline constexpr double kAcceleration = 10.0;                  // ± this always
+inline constexpr double kFreeFlyerPosition = 1.0;              // ± this for a free-flyer's x, y, z
 
 /// The position range of joint i, if it has one: a lower limit below the upper one (either
-/// may be infinite).
+/// may be infinite). A free-flyer has none.
 std::optional<std::pair<double, double>> positionRange(const Model<double>& model, int i) {
   const auto& limits = model.limits(i);
-  if (!limits || !(limits->lower < limits->upper)) return std::nullopt;
+  if (model.jointType(i) == JointType::FreeFlyer || !limits || !(limits->lower < limits->upper)) return std::nullopt;
   return std::make_pair(limits->lower, limits->upper);
 }
 
-/// The velocity limit of joint i, if it has one (finite, positive).
+/// The velocity limit of joint i, if it has one (finite, positive). A free-flyer has none.
 std::optional<double> velocityLimit(const Model<double>& model, int i) {
   const auto& limits = model.limits(i);
-  if (!limits || !std::isfinite(limits->velocity) || !(limits->velocity > 0)) return std::nullopt;
+  if (model.jointType(i) == JointType::FreeFlyer || !limits || !std::isfinite(limits->velocity) ||
+      !(limits->velocity > 0)) {
+    return std::nullopt;
+  }
   return limits->velocity;
 }
 
 SampleRange sampleRange(const Model<double>& model, int i) {
+  if (model.jointType(i) == JointType::FreeFlyer) {
+    return {-kFreeFlyerPosition, kFreeFlyerPosition, kDefaultSpeed, kAcceleration};
+  }
   SampleRange range{-kUnlimitedPosition, kUnlimitedPosition, kDefaultSpeed, kAcceleration};
   if (const auto position = positionRange(model, i)) {
     if (std::isfinite(position->first)) range.q_low = position->first;
@@ -130,21 +220,50 @@ SampleRange sampleRange(const Model<double>& model, int i) {
   return range;
 }
 
-/// Per joint, over the samples: the largest |τ_complete − τ_approximate| and |τ_complete|.
+/// Draws joint i's coordinates of q (coordinates(i)) in `range`: one uniform value, or for
+/// a free-flyer x, y, z uniform and a unit quaternion uniform over the rotations, from
+/// three more uniform values (Shoemake's method, K. Shoemake, "Uniform random rotations",
+/// Graphics Gems III, 1992).
+void drawPosition(const Model<double>& model, int i, const SampleRange& range, Uniform& uniform, Eigen::VectorXd& q) {
+  const int k = model.coordinates(i).idx_q;
+  if (model.jointType(i) != JointType::FreeFlyer) {
+    q[k] = uniform(range.q_low, range.q_high);
+    return;
+  }
+  for (int a = 0; a < 3; ++a) q[k + a] = uniform(range.q_low, range.q_high);
+  const double u1 = uniform(0, 1), u2 = uniform(0, 1), u3 = uniform(0, 1);
+  const double two_pi = 2 * kUnlimitedPosition;
+  const double r1 = std::sqrt(1 - u1), r2 = std::sqrt(u1);
+  q[k + 3] = r1 * std::sin(two_pi * u2);  // qx
+  q[k + 4] = r1 * std::cos(two_pi * u2);  // qy
+  q[k + 5] = r2 * std::sin(two_pi * u3);  // qz
+  q[k + 6] = r2 * std::cos(two_pi * u3);  // qw
+}
+
+/// Per velocity coordinate, over the samples: the largest |τ_complete − τ_approximate| and
+/// |τ_complete|.
 struct Comparison {
   Eigen::VectorXd max_difference, max_complete;
 };
 
+/// Draws each sample's q joint by joint in model order, then each velocity, then each
+/// acceleration (in the order of q̇): for a model without a free-flyer, one value per joint
+/// in each of the three passes.
 Comparison compareRotorModels(const Model<double>& model, const std::vector<SampleRange>& ranges) {
-  const int n = model.nv();
+  const int n = model.jointCount(), nv = model.nv();
   Data<double> data(model);
   Uniform uniform(info_seed);
-  Comparison result{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
-  Eigen::VectorXd q(n), dq(n), ddq(n);
+  Comparison result{Eigen::VectorXd::Zero(nv), Eigen::VectorXd::Zero(nv)};
+  Eigen::VectorXd q(model.nq()), dq(nv), ddq(nv);
   for (int sample = 0; sample < info_samples; ++sample) {
-    for (int j = 0; j < n; ++j) q[j] = uniform(ranges[j].q_low, ranges[j].q_high);
-    for (int j = 0; j < n; ++j) dq[j] = uniform(-ranges[j].dq_max, ranges[j].dq_max);
-    for (int j = 0; j < n; ++j) ddq[j] = uniform(-ranges[j].ddq_max, ranges[j].ddq_max);
+    for (int i = 1; i <= n; ++i) drawPosition(model, i, ranges[i - 1], uniform, q);
+    for (const auto& [v, range] : {std::pair{&dq, &SampleRange::dq_max}, std::pair{&ddq, &SampleRange::ddq_max}}) {
+      for (int i = 1; i <= n; ++i) {
+        const JointCoordinates& c = model.coordinates(i);
+        const double bound = ranges[i - 1].*range;
+        for (int k = 0; k < c.nv; ++k) (*v)[c.idx_v + k] = uniform(-bound, bound);
+      }
+    }
     const Eigen::VectorXd complete = rnea(model, data, q, dq, ddq, RotorModel::Complete);
     const Eigen::VectorXd& approximate = rnea(model, data, q, dq, ddq, RotorModel::Approximate);
     result.max_difference = result.max_difference.cwiseMax((complete - approximate).cwiseAbs());
@@ -240,16 +359,17 @@ class LimitCheck {
       const auto range = positionRange(model, i);
       const auto velocity = velocityLimit(model, i);
       if (range || velocity) {
-        bounds_.push_back({i, range ? range->first : -kInfinity, range ? range->second : kInfinity,
+        const JointCoordinates& c = model.coordinates(i);
+        bounds_.push_back({i, c.idx_q, c.idx_v, range ? range->first : -kInfinity, range ? range->second : kInfinity,
                            velocity.value_or(kInfinity)});
       }
     }
   }
 
-  /// The row of `line` with positions q and velocities dq (all joints, 0-based).
+  /// The row of `line` with positions q and velocities dq (of the whole model).
   void check(int line, const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
     for (const Bound& bound : bounds_) {
-      const double position = q[bound.joint - 1], velocity = dq[bound.joint - 1];
+      const double position = q[bound.idx_q], velocity = dq[bound.idx_v];
       const bool q_outside = position < bound.lower || position > bound.upper;
       if (q_outside || std::abs(velocity) > bound.velocity) {
         if (rows_outside_++ == 0) first_ = {line, bound.joint, q_outside, q_outside ? position : velocity};
@@ -275,7 +395,7 @@ class LimitCheck {
  private:
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
   struct Bound {
-    int joint;
+    int joint, idx_q, idx_v;
     double lower, upper, velocity;
   };
   struct Finding {
@@ -308,49 +428,65 @@ const urdf::GroupState& groupState(const ModelRequest& request, const urdf::Load
                                   ")");
 }
 
-/// Warns about the joints not read (not in `read`) whose position `q` is outside their
+/// Warns about the joints not read (not in `read`) whose position in `q` is outside their
 /// limits: `held[i]` if a --hold set joint i, else it is at 0 by default.
 void warnHeldOutsideLimits(const Model<double>& model, const std::vector<int>& read, const Eigen::VectorXd& q,
                            const std::vector<bool>& held, std::ostream& warnings) {
   for (int i = 1; i <= model.jointCount(); ++i) {
     const auto range = positionRange(model, i);
     if (!range || std::find(read.begin(), read.end(), i) != read.end()) continue;
-    if (q[i - 1] >= range->first && q[i - 1] <= range->second) continue;
+    const double position = q[model.coordinates(i).idx_q];
+    if (position >= range->first && position <= range->second) continue;
     const std::string limits = rangeText(range->first, range->second, model.jointType(i));
     const std::string& name = model.jointName(i);
-    warn(warnings, held[i] ? "--hold: joint '" + name + "' is held at " + text(q[i - 1]) + ", outside its limits " +
+    warn(warnings, held[i] ? "--hold: joint '" + name + "' is held at " + text(position) + ", outside its limits " +
                                  limits
                            : "--joints: joint '" + name + "', not in --joints, is held at 0, outside its limits " +
                                  limits + " (--hold " + name + "=VALUE holds it elsewhere)");
   }
 }
 
-/// The positions every row starts from: the --hold values of the joints that are not
-/// read (`read`: their numbers), 0 where no --hold gives one. Warns about a group state's
-/// ignored joints and about held positions outside the joint limits.
+/// The configuration every row starts from: the --hold values of the joints that are not
+/// read (`read`: their numbers), 0 where no --hold gives one, and a free-flyer not read at
+/// the neutral pose (0 0 0 0 0 0 1). Warns about a group state's ignored joints and about
+/// held positions outside the joint limits.
 Eigen::VectorXd heldPositions(const TorquesRequest& request, const Model<double>& model,
                               const urdf::LoadReport& report, const std::vector<int>& read, std::ostream& warnings) {
-  const int n = model.nv();
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd q = neutral(model);
   if (!request.holds.empty() && !request.joints) {
     throw UsageError("torques",
                      "--hold needs --joints: without it every joint is read from " + statesName(request.states_path));
   }
   const std::map<std::string, int> numbers = jointNumbers(model);
   const auto isRead = [&read](int i) { return std::find(read.begin(), read.end(), i) != read.end(); };
-  std::vector<bool> held(n + 1, false);
+  const auto isFreeFlyer = [&](const std::string& name) {
+    const auto found = numbers.find(name);
+    return found != numbers.end() && model.jointType(found->second) == JointType::FreeFlyer;
+  };
+  std::vector<bool> held(model.jointCount() + 1, false);
   std::vector<std::string> unknown;
   for (const Hold& hold : request.holds) {
     if (!hold.value) {
       const urdf::GroupState& state = groupState(request.model, report, hold.name);
-      if (!state.ignored.empty()) {
+      std::vector<std::string> not_moving, free_flyers;
+      for (const std::string& joint : state.ignored) (isFreeFlyer(joint) ? free_flyers : not_moving).push_back(joint);
+      for (const auto& [joint, value] : state.values) {
+        if (isFreeFlyer(joint)) free_flyers.push_back(joint);
+      }
+      if (!not_moving.empty()) {
         warn(warnings, request.model.options.srdf + ": group state '" + state.name + "' names joints that are not " +
-                           "moving joints of " + request.model.path + ", ignored: " + quotedList(state.ignored));
+                           "moving joints of " + request.model.path + ", ignored: " + quotedList(not_moving));
+      }
+      if (!free_flyers.empty()) {
+        warn(warnings, request.model.options.srdf + ": group state '" + state.name + "' sets the free-flyer " +
+                           quotedList(free_flyers) + ": ignored (--hold does not hold the floating base; " +
+                           (isRead(numbers.at(free_flyers.front())) ? "its columns give its pose)"
+                                                                     : "it stays at the neutral pose)"));
       }
       for (const auto& [joint, value] : state.values) {
         const int i = numbers.at(joint);
-        if (isRead(i)) continue;  // its column in STATES.csv gives it
-        q[i - 1] = value;
+        if (isRead(i) || model.jointType(i) == JointType::FreeFlyer) continue;  // its column in STATES.csv gives it
+        q[model.coordinates(i).idx_q] = value;
         held[i] = true;
       }
       continue;
@@ -358,11 +494,16 @@ Eigen::VectorXd heldPositions(const TorquesRequest& request, const Model<double>
     const auto found = numbers.find(hold.name);
     if (found == numbers.end()) {
       unknown.push_back(hold.name);
+    } else if (model.jointType(found->second) == JointType::FreeFlyer) {
+      throw UsageError("torques", "--hold: joint '" + hold.name + "' is a free-flyer: one value cannot set its " +
+                                      "pose (x y z qx qy qz qw); list it in --joints to read its pose from " +
+                                      statesName(request.states_path) + ", or leave it out to hold it at the " +
+                                      "neutral pose 0 0 0 0 0 0 1 with zero velocity and acceleration");
     } else if (isRead(found->second)) {
       throw UsageError("torques", "--hold: joint '" + hold.name + "' is also in --joints (its values come from " +
                                       statesName(request.states_path) + ")");
     } else {
-      q[found->second - 1] = *hold.value;
+      q[model.coordinates(found->second).idx_q] = *hold.value;
       held[found->second] = true;
     }
   }
@@ -399,7 +540,20 @@ void appendExact(std::string& line, double value) {
   line.append(buffer, static_cast<std::size_t>(length));
 }
 
-const std::array<const char*, 3> kPrefixes{"q:", "dq:", "ddq:"};
+/// How far from 1 the norm of a free-flyer's quaternion may be: within it the quaternion is
+/// used as given (the library normalises it), beyond it the row is refused.
+inline constexpr double kQuaternionTolerance = 1e-6;
+
+/// Refuses the row of `line` of `source` if the quaternion (qx, qy, qz, qw) of free-flyer
+/// i in q has a norm off 1 by more than kQuaternionTolerance.
+void checkQuaternion(const Model<double>& model, int i, const Eigen::VectorXd& q, const std::string& source, int line) {
+  const double norm = q.segment<4>(model.coordinates(i).idx_q + 3).stableNorm();
+  if (std::abs(norm - 1) <= kQuaternionTolerance) return;
+  char value[32];
+  std::snprintf(value, sizeof value, "%.10g", norm);
+  throw csv::Error(source + ":" + std::to_string(line) + ": joint '" + model.jointName(i) +
+                   "': the quaternion (qx, qy, qz, qw) has norm " + value + ", not 1 (off by more than 1e-6)");
+}
 
 /// Writes `line` to `out`, or throws Error if the output fails.
 void write(std::ostream& out, const std::string& line) {
@@ -445,16 +599,76 @@ void printGroupStates(const std::string& srdf, const urdf::LoadReport& report, s
   table.print(out);
 }
 
+/// `paragraph` broken into lines of at most `width` characters at its spaces (a longer
+/// word stays whole), each line ended by '\n'. A '~' is a space that does not break.
+std::string wrapped(const std::string& paragraph, std::size_t width = 92) {
+  std::string out, line;
+  std::size_t start = 0;
+  while (start < paragraph.size()) {
+    std::size_t end = paragraph.find(' ', start);
+    if (end == std::string::npos) end = paragraph.size();
+    const std::string word = paragraph.substr(start, end - start);
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  if (!line.empty()) out += line + "\n";
+  std::replace(out.begin(), out.end(), '~', ' ');
+  return out;
+}
+
+/// `text` with its spaces made '~', for wrapped(): kept on one line.
+std::string unbroken(std::string text) {
+  std::replace(text.begin(), text.end(), ' ', '~');
+  return text;
+}
+
+/// The first lines of `info`: the model, its base (fixed or floating) and its gravity.
+void printModelLine(const ModelRequest& request, const Model<double>& model, const urdf::LoadReport& report,
+                    std::ostream& out) {
+  const int n = model.jointCount();
+  const std::string& base = model.linkName(0);
+  out << "Model " << request.path << ": " << n << " moving joints";
+  if (!model.hasFloatingBase()) {
+    out << ", fixed base: link '" << base << "', gravity " << text(model.gravity()) << " m/s^2 in the base frame\n";
+    if (report.fixed_root_mass > 0) {
+      out << wrapped(unbroken("The model is fixed at link '" + base + "':") + " " +
+                     unbroken("its " + text(report.fixed_root_mass) + " kg") + " (the inertial of '" + base +
+                     "' and of the links fixed to it) do not move. " + unbroken("--floating-base") +
+                     " puts it on a free-flyer joint, free to move.");
+    }
+    out << "\n";
+    return;
+  }
+  const std::string& trunk = model.linkName(1);
+  const auto columns = [&model](Quantity quantity) {
+    const std::vector<JointColumn> all = jointColumns(model, 1, quantity);
+    return all.front().name + " ... " + all.back().name;
+  };
+  out << " (nq = " << model.nq() << " coordinates, nv = " << model.nv() << " velocities), gravity "
+      << text(model.gravity()) << " m/s^2 in the world frame (link '" << base << "')\n"
+      << "floating base: free-flyer '" << model.jointName(1) << "' from '" << base << "' to link '" << trunk << "'\n"
+      << wrapped("Its q, columns " + columns(Quantity::Position) + ": x y z, the origin of '" + trunk +
+                 "' in the world frame (m), and qx qy qz qw, the unit quaternion of its orientation (from its frame "
+                 "to the world's). Its dq, columns " + columns(Quantity::Velocity) +
+                 ", and ddq (the same names): vx vy vz, the velocity of the origin of '" + trunk +
+                 "' (m/s), and wx wy wz, its angular velocity (rad/s), both in the frame of '" + trunk +
+                 "', and their time derivatives. Its tau, columns " + columns(Quantity::Torque) +
+                 ": the force (N) and the moment about the origin of '" + trunk + "' (N m) on '" + trunk +
+                 "', in its frame.")
+      << "\n";
+}
+
 }  // namespace
 
 void info(const ModelRequest& request, std::ostream& out, std::ostream& warnings) {
   urdf::LoadReport report;
   const Model<double> model = load(request, report, warnings);
-  const std::string& model_path = request.path;
-  const int n = model.nv();
-
-  out << "Model " << model_path << ": " << n << " moving joints, base link '" << model.linkName(0)
-      << "', gravity " << text(model.gravity()) << " m/s^2 in the base frame\n\n";
+  const int n = model.jointCount();
+  printModelLine(request, model, report, out);
 
   out << "Joints, in model order (the order of the columns of `geardyn torques`). Limits in rad,\n"
          "rad/s, N m (revolute) or m, m/s, N (prismatic); '-': none.\n";
@@ -506,16 +720,34 @@ void info(const ModelRequest& request, std::ostream& out, std::ostream& warnings
          "dq within +-velocity limit (+-"
       << text(kDefaultSpeed) << " where there is none), ddq\nwithin +-" << text(kAcceleration)
       << ". tau in N m (revolute) or N (prismatic); ratio: the first maximum over the second.\n";
+  if (model.hasFloatingBase()) {
+    const std::vector<std::string>& forces = columnSuffixes(JointType::FreeFlyer, Quantity::Torque);
+    const std::string& name = model.jointName(1);
+    out << wrapped("The free-flyer '" + name + "': x, y, z within +-" + text(kFreeFlyerPosition) +
+                   " m, its orientation a uniformly random rotation (a random unit quaternion), each of its six "
+                   "velocities within +-" + text(kDefaultSpeed) + " (m/s, rad/s) and accelerations within +-" +
+                   text(kAcceleration) + "; one row for each of its six torque coordinates, " + name + forces[0] +
+                   " " + name + forces[1] + " " + name + forces[2] + " (force, N) and " + name + forces[3] + " " +
+                   name + forces[4] + " " + name + forces[5] + " (moment about the origin of '" +
+                   model.linkName(1) + "', N m), in the frame of '" + model.linkName(1) + "'.");
+  }
   TextTable compared({"#", "joint", "q", "dq", "ddq", "max|tau_complete - tau_usual|", "max|tau_complete|", "ratio"});
   for (int i = 1; i <= n; ++i) {
     const SampleRange& range = ranges[i - 1];
     const JointType type = model.jointType(i);
-    const double difference = comparison.max_difference[i - 1], complete = comparison.max_complete[i - 1];
-    compared.add({std::to_string(i), model.jointName(i),
-                  "[" + text(range.q_low) + ", " + text(range.q_high) + "] " + unit(type, ""),
-                  "+-" + text(range.dq_max) + " " + unit(type, "/s"),
-                  "+-" + text(range.ddq_max) + " " + unit(type, "/s^2"), text(difference), text(complete),
-                  complete > 0 ? percent(difference / complete) : "-"});
+    const JointCoordinates& c = model.coordinates(i);
+    const std::vector<std::string>& suffixes = columnSuffixes(type, Quantity::Torque);
+    for (int k = 0; k < c.nv; ++k) {
+      const bool angular = angularVelocity(model, i, k);
+      const double difference = comparison.max_difference[c.idx_v + k], complete = comparison.max_complete[c.idx_v + k];
+      const std::string q = type == JointType::FreeFlyer && k >= 3
+                                ? std::string("random rotation")
+                                : "[" + text(range.q_low) + ", " + text(range.q_high) + "] " + unit(angular, "");
+      compared.add({std::to_string(i), model.jointName(i) + suffixes.at(static_cast<std::size_t>(k)), q,
+                    "+-" + text(range.dq_max) + " " + unit(angular, "/s"),
+                    "+-" + text(range.ddq_max) + " " + unit(angular, "/s^2"), text(difference), text(complete),
+                    complete > 0 ? percent(difference / complete) : "-"});
+    }
   }
   compared.print(out);
 }
@@ -524,14 +756,21 @@ void stateTemplate(const TemplateRequest& request, std::ostream& out, std::ostre
   urdf::LoadReport report;
   const Model<double> model = load(request.model, report, warnings);
   const std::vector<int> joints = selectJoints("template", model, request.model.path, request.joints);
+  const Eigen::VectorXd q = neutral(model);
   std::vector<std::string> header{"t"}, row{"0"};
-  for (const char* prefix : kPrefixes) {
+  for (const Quantity quantity : kStateQuantities) {
     for (const int i : joints) {
-      header.push_back(prefix + model.jointName(i));
-      std::string value;
       const auto range = positionRange(model, i);
-      appendExact(value, prefix == kPrefixes[0] && range ? std::clamp(0.0, range->first, range->second) : 0.0);
-      row.push_back(value);
+      for (const JointColumn& column : jointColumns(model, i, quantity)) {
+        header.push_back(column.name);
+        double value = 0;
+        if (quantity == Quantity::Position) {
+          value = range ? std::clamp(q[column.index], range->first, range->second) : q[column.index];
+        }
+        std::string cell;
+        appendExact(cell, value);
+        row.push_back(cell);
+      }
     }
   }
   write(out, csvLine(header) + csvLine(row));
@@ -543,23 +782,42 @@ void torques(const TorquesRequest& request, std::istream& standard_input, std::o
   urdf::LoadReport report;
   const Model<double> loaded = load(request.model, report, warnings);
   const Model<double> model = request.gravity ? loaded.withGravity(*request.gravity) : loaded;
-  const int n = model.nv();
+  const int nv = model.nv();
   const std::vector<int> read = selectJoints("torques", model, request.model.path, request.joints);
-  std::array<Eigen::VectorXd, 3> state{heldPositions(request, model, report, read, warnings), Eigen::VectorXd::Zero(n),
-                                       Eigen::VectorXd::Zero(n)};
+  std::array<Eigen::VectorXd, 3> state{heldPositions(request, model, report, read, warnings), Eigen::VectorXd::Zero(nv),
+                                       Eigen::VectorXd::Zero(nv)};
 
   std::ifstream file;
   csv::Reader reader(openStates(request.states_path, standard_input, file), statesName(request.states_path));
-  // The columns of q, dq, ddq of the joints read, each in model order.
-  std::array<std::vector<std::size_t>, 3> columns;
-  for (std::size_t k = 0; k < 3; ++k) {
-    for (const int i : read) columns[k].push_back(reader.column(kPrefixes[k] + model.jointName(i)));
+  // Per quantity (q, dq, ddq), the cells of the joints read, in model order: the column of
+  // STATES.csv and the index in the state vector.
+  struct Cell {
+    std::size_t column;
+    int index;
+  };
+  std::array<std::vector<Cell>, 3> cells;
+  for (std::size_t k = 0; k < kStateQuantities.size(); ++k) {
+    for (const int i : read) {
+      for (const JointColumn& column : jointColumns(model, i, kStateQuantities[k])) {
+        cells[k].push_back({reader.column(column.name), column.index});
+      }
+    }
+  }
+  std::vector<int> free_flyers;  // read, their quaternions checked in every row
+  for (const int i : read) {
+    if (model.jointType(i) == JointType::FreeFlyer) free_flyers.push_back(i);
   }
   const std::optional<std::size_t> time = reader.find("t");
 
   std::vector<std::string> fields;
+  std::vector<int> output;  // the index in tau of each output column
   if (time) fields.push_back("t");
-  for (int i = 1; i <= n; ++i) fields.push_back("tau:" + model.jointName(i));
+  for (int i = 1; i <= model.jointCount(); ++i) {
+    for (const JointColumn& column : jointColumns(model, i, Quantity::Torque)) {
+      fields.push_back(column.name);
+      output.push_back(column.index);
+    }
+  }
   write(out, csvLine(fields));
 
   Data<double> data(model);
@@ -568,9 +826,10 @@ void torques(const TorquesRequest& request, std::istream& standard_input, std::o
   std::string line;
   long rows = 0;
   while (reader.next(row)) {
-    for (std::size_t k = 0; k < 3; ++k) {
-      for (std::size_t j = 0; j < read.size(); ++j) state[k][read[j] - 1] = reader.number(row, columns[k][j]);
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      for (const Cell& cell : cells[k]) state[k][cell.index] = reader.number(row, cell.column);
     }
+    for (const int i : free_flyers) checkQuaternion(model, i, state[0], reader.source(), row.line);
     limits.check(row.line, state[0], state[1]);
     const Eigen::VectorXd& tau = rnea(model, data, state[0], state[1], state[2], request.rotor_model);
     if (!tau.allFinite()) {
@@ -581,9 +840,9 @@ void torques(const TorquesRequest& request, std::istream& standard_input, std::o
       csv::appendQuoted(line, row.fields[*time]);
       line += ',';
     }
-    for (int j = 0; j < n; ++j) {
+    for (std::size_t j = 0; j < output.size(); ++j) {
       if (j > 0) line += ',';
-      appendExact(line, tau[j]);
+      appendExact(line, tau[output[j]]);
     }
     line += '\n';
     write(out, line);

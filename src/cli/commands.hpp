@@ -37,13 +37,14 @@ class UsageError : public std::runtime_error {
   std::string command_;
 };
 
-/// The model every command loads, and how: --srdf and --strict.
+/// The model every command loads, and how: --srdf, --strict and --floating-base.
 struct ModelRequest {
   std::string path;
   urdf::LoadOptions options;
 };
 
-/// `geardyn info MODEL`: writes to `out` the joints (with their `<dynamics>`, if any),
+/// `geardyn info MODEL`: writes to `out` the model's base (fixed, or floating on a
+/// free-flyer), the joints (with their `<dynamics>`, if any),
 /// the SRDF's group states (with --srdf), the rotors and augmented links of the model,
 /// and how far the usual diagonal-armature model is from the complete one over
 /// info_samples random states drawn with info_seed.
@@ -60,9 +61,10 @@ struct TemplateRequest {
 };
 
 /// `geardyn template`: writes to `out` the header of the states CSV that `geardyn torques`
-/// reads for the model (t, then q:, dq:, ddq: of each joint, in model order) and one row
-/// of a valid state: t = 0, dq = ddq = 0, q = 0, or the nearest joint limit where 0 is
-/// outside the limits.
+/// reads for the model (t, then q:, dq:, ddq: of each joint, in model order; a free-flyer
+/// has one column per coordinate) and one row of a valid state: t = 0, dq = ddq = 0,
+/// q = 0, or the nearest joint limit where 0 is outside the limits, a free-flyer at the
+/// neutral pose.
 /// @throws UsageError for a --joints name that is not a moving joint of the model.
 void stateTemplate(const TemplateRequest& request, std::ostream& out, std::ostream& warnings);
 
@@ -78,21 +80,24 @@ struct TorquesRequest {
   /// "-" for `standard_input`.
   std::string states_path;
   RotorModel rotor_model = RotorModel::Complete;
-  /// Replaces the model's gravity (base frame, m/s²) if set.
+  /// Replaces the model's gravity (world frame, the frame of link 0, m/s²) if set.
   std::optional<Eigen::Vector3d> gravity;
   /// --joints: the joints whose columns are read; none: every moving joint.
   std::optional<std::vector<std::string>> joints;
   /// --hold, in command-line order: the values of the joints not in `joints` (0 if none
-  /// gives one); a later one overrides an earlier one for the same joint.
+  /// gives one); a later one overrides an earlier one for the same joint. A free-flyer not
+  /// in `joints` is at the neutral pose, and cannot be held.
   std::vector<Hold> holds;
 };
 
 /// `geardyn torques`: reads the states row by row and writes each row's torques to `out`
 /// as soon as it is computed, so that its memory does not grow with the number of rows.
-/// An error in a row is thrown after the rows before it were written. At the end, one
-/// warning if some rows were outside the joint limits.
+/// An error in a row (also a free-flyer's quaternion whose norm is off 1 by more than
+/// 1e-6) is thrown after the rows before it were written. At the end, one warning if some
+/// rows were outside the joint limits.
 /// @throws UsageError for --joints and --hold names the model or the SRDF does not have,
-/// a --hold of a joint in --joints, --hold without --joints or a group state without --srdf.
+/// a --hold of a joint in --joints or of a free-flyer, --hold without --joints or a group
+/// state without --srdf.
 void torques(const TorquesRequest& request, std::istream& standard_input, std::ostream& out, std::ostream& warnings);
 
 }  // namespace geardyn::cli

@@ -32,7 +32,7 @@ Commands:
                                  how far the usual diagonal-armature model is from the
                                  complete one on it
   template MODEL.urdf            the CSV header `geardyn torques` reads for the model and
-                                 one row of a valid state (zeros), to start a file from
+                                 one row of a valid state (at rest), to start a file from
   torques MODEL.urdf STATES.csv  joint torques for each row of positions, velocities
                                  and accelerations, written as each row is read
 
@@ -41,6 +41,11 @@ Options of every command:
                <rotor_params> (as Pinocchio's loadRotorParameters), named configurations
                from its <group_state>s (`geardyn torques --hold`)
   --strict     every warning of the model loader is an error
+  --floating-base
+               a floating base: the URDF's root link moves on a free-flyer joint
+               'root_joint' from the world link 'universe' (Pinocchio's JointModelFreeFlyer:
+               q x y z qx qy qz qw, dq and ddq vx vy vz wx wy wz, tau fx fy fz nx ny nz);
+               without it the root link is fixed
 
 Options:
   -h, --help  show this help; `geardyn <command> --help` shows the command's
@@ -52,10 +57,12 @@ torques': rows outside the joint limits) go to standard error, one line each, as
 Exit status: 0 on success, 1 for bad input (model, states), 2 for a bad command line.
 )";
 
-const char* const kInfoUsage = R"(Usage: geardyn info [--srdf FILE] [--strict] [-h|--help] MODEL.urdf
+const char* const kInfoUsage = R"(Usage: geardyn info [--srdf FILE] [--strict] [--floating-base] [-h|--help] MODEL.urdf
 
 Prints what geardyn makes of MODEL.urdf:
-  - the moving joints in model order: type, parent link, limits;
+  - its base: fixed at the root link (with the mass that then does not move, if it has
+    one), or floating on a free-flyer joint (with the meaning of its coordinates);
+  - the moving joints in model order: type (a free-flyer too), parent link, limits;
   - the damping and friction of their <dynamics>, if any joint has one (they are not
     part of tau: geardyn computes the rigid-body and rotor torques; add them yourself
     if you need them);
@@ -67,26 +74,32 @@ Prints what geardyn makes of MODEL.urdf:
   - how far the usual model (rotors as diagonal armature k_r^2 I_m) is from the
     complete one: per joint, the largest |tau_complete - tau_usual| and |tau_complete|
     over a few hundred random states within the joint limits (the ranges are printed
-    with the results). The seed is fixed: the output is the same on every run.
+    with the results); a free-flyer has one row per torque coordinate,
+    root_joint.fx ... root_joint.nz. The seed is fixed: the output is the same on every
+    run.
 
 Options:
-  --srdf FILE  rotor data (<rotor_params>) and group states from an SRDF file as well
-  --strict     every warning of the model loader is an error
-  -h, --help   show this help
+  --srdf FILE      rotor data (<rotor_params>) and group states from an SRDF file as well
+  --strict         every warning of the model loader is an error
+  --floating-base  the root link on a free-flyer joint 'root_joint' (geardyn --help)
+  -h, --help       show this help
 )";
 
 const char* const kTemplateUsage = R"(Usage: geardyn template [options] MODEL.urdf
 
 Writes to standard output the start of a STATES.csv for `geardyn torques MODEL.urdf`:
 the header t, q:<joint>..., dq:<joint>..., ddq:<joint>... (each moving joint in model
-order, or only those of --joints), and one row of a valid state: t = 0, dq = ddq = 0,
-q = 0 (or the nearest joint limit where 0 is outside the limits). It can be piped as it
-is: `geardyn template MODEL.urdf | geardyn torques MODEL.urdf -`.
+order, or only those of --joints; a free-flyer J has seven q columns q:J.x q:J.y q:J.z
+q:J.qx q:J.qy q:J.qz q:J.qw and six dq and ddq columns each, dq:J.vx ... dq:J.wz), and
+one row of a valid state: t = 0, dq = ddq = 0, q = 0 (or the nearest joint limit where 0
+is outside the limits; a free-flyer at the neutral pose 0 0 0 0 0 0 1). It can be piped
+as it is: `geardyn template MODEL.urdf | geardyn torques MODEL.urdf -`.
 
 Options:
   --joints A,B,...  only the columns of these joints (for `geardyn torques --joints`)
   --srdf FILE       rotor data and group states from an SRDF file as well
   --strict          every warning of the model loader is an error
+  --floating-base   the root link on a free-flyer joint 'root_joint' (geardyn --help)
   -h, --help        show this help
 )";
 
@@ -101,14 +114,21 @@ the rows before it: check the exit status before using the output.
 STATES.csv: a header row naming the columns, then one row per state. It needs, for
 every moving joint <joint> of the model (or of --joints), the columns q:<joint>,
 dq:<joint>, ddq:<joint> (rad, rad/s, rad/s^2, or m, m/s, m/s^2 for a prismatic joint),
-in any order (`geardyn template` writes them). Other columns are ignored, except t,
-which is copied to the output. Numbers must be finite. Rows with a q outside the joint
-limits or a |dq| above the velocity limit are computed all the same; one warning at the
-end says how many there were, and which was the first.
+in any order (`geardyn template` writes them). A free-flyer J (--floating-base) has
+q:J.x q:J.y q:J.z (m, in the world frame) q:J.qx q:J.qy q:J.qz q:J.qw (the unit
+quaternion of its child link's orientation, to the world), dq:J.vx dq:J.vy dq:J.vz
+(m/s) dq:J.wx dq:J.wy dq:J.wz (rad/s), both in the child link's frame, and ddq: of the
+same six names. A quaternion whose norm is off 1 by more than 1e-6 stops the command with
+an error; a nearer one is used as given (normalised). Other columns are ignored, except
+t, which is copied to the output. Numbers must be finite. Rows with a q outside the
+joint limits or a |dq| above the velocity limit are computed all the same; one warning
+at the end says how many there were, and which was the first.
 
 Output: a header row with t (if STATES.csv has it) and tau:<joint> (N m, or N) for each
-joint in model order (as `geardyn info` lists them; the held joints too), then one row
-per input row, with 17 significant digits (they read back to the same double).
+joint in model order (as `geardyn info` lists them; the held joints too; a free-flyer J:
+tau:J.fx tau:J.fy tau:J.fz, N, tau:J.nx tau:J.ny tau:J.nz, N m, the force and the moment
+about its child link's origin, in that link's frame), then one row per input row, with
+17 significant digits (they read back to the same double).
 
 Options:
   --model complete|approximate|rigid
@@ -116,10 +136,12 @@ Options:
         spin with its carrier; approximate is the usual one, rotors as diagonal armature
         k_r^2 I_m; rigid has the rotors as rigid bodies that do not spin
   --gravity GX GY GZ
-        gravity acceleration in the base frame, in m/s^2 (default 0 0 -9.81)
+        gravity acceleration in the world frame (the fixed base link's, or with a
+        floating base the world link's), in m/s^2 (default 0 0 -9.81)
   --joints A,B,...
         STATES.csv gives only these joints; every other moving joint is held at rest:
-        dq = ddq = 0, q = 0 or as --hold says
+        dq = ddq = 0, q = 0 or as --hold says; a free-flyer not listed is held at the
+        neutral pose 0 0 0 0 0 0 1 (and cannot be given to --hold)
   --hold JOINT=VALUE[,JOINT=VALUE...]
   --hold STATE
         (with --joints; repeatable) hold a joint at q = VALUE, or the joints that the
@@ -129,6 +151,8 @@ Options:
         rotor data (<rotor_params>) and group states from an SRDF file as well
   --strict
         every warning of the model loader is an error
+  --floating-base
+        the root link on a free-flyer joint 'root_joint' (geardyn --help)
   -h, --help
         show this help
 )";
@@ -170,14 +194,16 @@ const std::string& optionValue(const std::string& command, const Arguments& args
   return args[++i];
 }
 
-/// Reads the options of every command, --srdf FILE and --strict, into `model`; false for
-/// another option.
+/// Reads the options of every command, --srdf FILE, --strict and --floating-base, into
+/// `model`; false for another option.
 bool modelOption(const std::string& command, const Arguments& args, std::size_t& i, ModelRequest& model) {
   if (args[i] == "--srdf") {
     model.options.srdf = optionValue(command, args, i, "FILE");
     if (model.options.srdf.empty()) throw UsageError(command, "--srdf: the file name is empty");
   } else if (args[i] == "--strict") {
     model.options.strict = true;
+  } else if (args[i] == "--floating-base") {
+    model.options.floating_base = true;
   } else {
     return false;
   }

@@ -2,7 +2,9 @@
 // models and trajectories and on small files written here (URDF, SRDF, CSV), and checks
 // its output against the library's rnea on the model geardyn::urdf::loadFile gives, its
 // warnings, error messages and exit statuses, `template` piped into `torques`,
-// --joints/--hold, and that `torques` streams: a 10^6-row input written into its standard
+// --joints/--hold, a floating base (--floating-base on the Mini Cheetah, a URDF `floating`
+// joint: the free-flyer's columns, its quaternion check, what `info` says of the base),
+// and that `torques` streams: a 10^6-row input written into its standard
 // input through a pipe, its peak memory against a 10^4-row one. The CSV is read here
 // independently of the tool's own reader.
 #include <geardyn/geardyn.hpp>
@@ -787,6 +789,396 @@ TEST_F(Cli, InfoListsTheGroupStatesOfTheSrdf) {
   EXPECT_NE(run({"info", "--srdf", empty, modelPath("elbow")}).out.find("Group states of " + empty + ": none.\n"),
             std::string::npos);
   EXPECT_EQ(run({"info", modelPath("elbow")}).out.find("Group states"), std::string::npos);
+}
+
+// ---- a floating base: --floating-base, free-flyer columns -------------------------------
+
+/// The Mini Cheetah (its thigh inertias violate the triangle inequality: 4 warnings) with or
+/// without --floating-base, as the library loads it.
+geardyn::Model<double> loadMiniCheetah(bool floating_base, geardyn::urdf::LoadReport* report = nullptr) {
+  geardyn::urdf::LoadOptions options;
+  options.floating_base = floating_base;
+  geardyn::urdf::LoadReport ignored;
+  return geardyn::urdf::loadFile(modelPath("mini_cheetah"), options, report ? report : &ignored);
+}
+
+/// The names of joint i's columns with `prefix` ("q:", "dq:", "ddq:", "tau:"), written out
+/// here independently of the tool: a free-flyer J has q:J.x ... q:J.qw, dq:J.vx ... dq:J.wz
+/// (ddq: the same) and tau:J.fx ... tau:J.nz.
+Strings columnNames(const geardyn::Model<double>& model, int i, const std::string& prefix) {
+  const std::string& name = model.jointName(i);
+  if (model.jointType(i) != geardyn::JointType::FreeFlyer) return {prefix + name};
+  const Strings suffixes = prefix == "q:"     ? Strings{"x", "y", "z", "qx", "qy", "qz", "qw"}
+                           : prefix == "tau:" ? Strings{"fx", "fy", "fz", "nx", "ny", "nz"}
+                                              : Strings{"vx", "vy", "vz", "wx", "wy", "wz"};
+  Strings names;
+  for (const std::string& suffix : suffixes) names.push_back(prefix + name + "." + suffix);
+  return names;
+}
+
+/// Checks that `output` (the tool's CSV) has the header t (if `states` has it), then the
+/// tau: columns of every joint in model order, and for each row of `states` its t and the
+/// torques rnea gives on `model` at the row's q, dq, ddq (matched by column name; a
+/// free-flyer's coordinates at coordinates(i)), each within 1e-12 relative. Joints not in
+/// `read` (all if empty) are at the neutral configuration, at rest.
+void expectTorquesByName(const geardyn::Model<double>& model, const std::string& states, const std::string& output,
+                         const std::vector<int>& read = {}) {
+  const std::vector<Strings> input = splitCsv(readFile(states));
+  const std::vector<Strings> got = splitCsv(output);
+  ASSERT_FALSE(input.empty());
+  ASSERT_EQ(got.size(), input.size()) << "one output row per input row, after the header";
+  const Strings& header = input[0];
+  const auto column = [&header](const std::string& name) {
+    const auto found = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(found, header.end()) << "no column " << name;
+    return static_cast<std::size_t>(found - header.begin());
+  };
+  const bool time = std::find(header.begin(), header.end(), "t") != header.end();
+  Strings expected_header;
+  if (time) expected_header.push_back("t");
+  for (int i = 1; i <= model.jointCount(); ++i) {
+    for (const std::string& name : columnNames(model, i, "tau:")) expected_header.push_back(name);
+  }
+  ASSERT_EQ(got[0], expected_header);
+
+  geardyn::Data<double> data(model);
+  for (std::size_t r = 1; r < input.size(); ++r) {
+    Eigen::VectorXd q = geardyn::neutral(model), dq = Eigen::VectorXd::Zero(model.nv()), ddq = dq;
+    for (int i = 1; i <= model.jointCount(); ++i) {
+      if (!read.empty() && std::find(read.begin(), read.end(), i) == read.end()) continue;
+      const geardyn::JointCoordinates& c = model.coordinates(i);
+      const Strings qs = columnNames(model, i, "q:"), dqs = columnNames(model, i, "dq:"),
+                    ddqs = columnNames(model, i, "ddq:");
+      ASSERT_EQ(static_cast<int>(qs.size()), c.nq);
+      ASSERT_EQ(static_cast<int>(dqs.size()), c.nv);
+      for (int k = 0; k < c.nq; ++k) q[c.idx_q + k] = toDouble(input[r].at(column(qs[k])));
+      for (int k = 0; k < c.nv; ++k) {
+        dq[c.idx_v + k] = toDouble(input[r].at(column(dqs[k])));
+        ddq[c.idx_v + k] = toDouble(input[r].at(column(ddqs[k])));
+      }
+    }
+    const Eigen::VectorXd& tau = geardyn::rnea(model, data, q, dq, ddq, RotorModel::Complete);
+    ASSERT_EQ(got[r].size(), expected_header.size()) << "row " << r;
+    if (time) {
+      EXPECT_EQ(got[r][0], input[r][column("t")]) << "row " << r;
+    }
+    for (int j = 0; j < model.nv(); ++j) {
+      const double value = toDouble(got[r][(time ? 1 : 0) + j]);
+      EXPECT_LE(std::abs(value - tau[j]), 1e-12 * std::abs(tau[j]))
+          << "row " << r << ", " << expected_header[(time ? 1 : 0) + j] << ": " << value << ", rnea " << tau[j];
+    }
+  }
+}
+
+/// The line of `text` that starts with `start`, or "" if none does.
+std::string lineStarting(const std::string& text, const std::string& start) {
+  for (const std::string& line : lines(text)) {
+    if (line.rfind(start, 0) == 0) return line;
+  }
+  return "";
+}
+
+/// `line`'s words (separated by spaces).
+Strings words(const std::string& line) {
+  Strings out;
+  std::istringstream in(line);
+  for (std::string word; in >> word;) out.push_back(word);
+  return out;
+}
+
+TEST_F(Cli, FloatingBaseTorquesEqualRneaOnTheFloatingModel) {
+  const geardyn::Model<double> model = loadMiniCheetah(true);
+  ASSERT_TRUE(model.hasFloatingBase());
+  ASSERT_EQ(model.jointName(1), "root_joint");
+  const std::string states = trajectoryPath("mini_cheetah");
+  const Outcome result = run({"torques", "--floating-base", modelPath("mini_cheetah"), states});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 4) << "the loader's 4 thigh warnings\n"
+                                                                        << result.err;
+  EXPECT_EQ(result.err.find("outside the joint limits"), std::string::npos) << result.err;
+  expectTorquesByName(model, states, result.out);
+  EXPECT_EQ(lines(result.out).at(0).rfind("t,tau:root_joint.fx,tau:root_joint.fy,tau:root_joint.fz,"
+                                          "tau:root_joint.nx,tau:root_joint.ny,tau:root_joint.nz,tau:FR_abad_joint,",
+                                          0),
+            0u);
+  // The free-flyer carries the robot's weight: not the fixed-base torques.
+  const Outcome fixed = run({"torques", modelPath("mini_cheetah"), states});
+  ASSERT_EQ(fixed.status, 0) << fixed.err;
+  EXPECT_EQ(lines(fixed.out).at(0).find("root_joint"), std::string::npos) << "its columns are ignored without it";
+}
+
+TEST_F(Cli, FloatingBaseQuaternionNormMustBeOne) {
+  const std::string model_path = modelPath("mini_cheetah");
+  const std::vector<Strings> trajectory = splitCsv(readFile(trajectoryPath("mini_cheetah")));
+  const Strings& header = trajectory[0];
+  const std::size_t qw =
+      static_cast<std::size_t>(std::find(header.begin(), header.end(), "q:root_joint.qw") - header.begin());
+  ASSERT_LT(qw, header.size());
+  // Rows 1-6 of the trajectory (lines 2-7), the quaternion of line 7 scaled by `scale`.
+  const auto scaled = [&](double scale) {
+    std::string text = joined(header) + "\n";
+    for (std::size_t r = 1; r <= 6; ++r) {
+      Strings row = trajectory[r];
+      if (r == 6) {
+        for (std::size_t c = qw - 3; c <= qw; ++c) {
+          char cell[32];
+          std::snprintf(cell, sizeof cell, "%.17g", toDouble(row[c]) * scale);
+          row[c] = cell;
+        }
+      }
+      text += joined(row) + "\n";
+    }
+    return text;
+  };
+  const std::string bad = file("STATES.csv", scaled(1.2));
+  expectFailureAfterRows({"torques", "--floating-base", model_path, bad},
+                         "geardyn: " + bad + ":7: joint 'root_joint': the quaternion (qx, qy, qz, qw) has norm 1.2, "
+                                             "not 1 (off by more than 1e-6)",
+                         5);
+  expectFailureAfterRows({"torques", "--floating-base", model_path, "-"},
+                         "geardyn: <stdin>:7: joint 'root_joint': the quaternion", 5, bad);
+  expectFailureAfterRows({"torques", "--floating-base", model_path, file("off.csv", scaled(1 - 2e-6))},
+                         ":7: joint 'root_joint': the quaternion (qx, qy, qz, qw) has norm 0.999998", 5);
+  // Within 1e-6 of 1 it is used as given: the library normalises it.
+  const std::string near = file("near.csv", scaled(1 + 5e-7));
+  const Outcome result = run({"torques", "--floating-base", model_path, near});
+  ASSERT_EQ(result.status, 0) << result.err;
+  expectTorquesByName(loadMiniCheetah(true), near, result.out);
+}
+
+TEST_F(Cli, FloatingBaseTemplatePipedIntoTorques) {
+  const std::string model_path = modelPath("mini_cheetah");
+  const geardyn::Model<double> model = loadMiniCheetah(true);
+  const Outcome states = run({"template", "--floating-base", model_path});
+  ASSERT_EQ(states.status, 0) << states.err;
+  Strings header{"t"}, row{"0"};
+  const Eigen::VectorXd neutral = geardyn::neutral(model);
+  for (const char* prefix : {"q:", "dq:", "ddq:"}) {
+    for (int i = 1; i <= model.jointCount(); ++i) {
+      const Strings names = columnNames(model, i, prefix);
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        header.push_back(names[k]);
+        const bool position = std::string(prefix) == "q:";
+        row.push_back(position && neutral[model.coordinates(i).idx_q + static_cast<int>(k)] == 1 ? "1" : "0");
+      }
+    }
+  }
+  EXPECT_EQ(states.out, joined(header) + "\n" + joined(row) + "\n");
+  EXPECT_EQ(lines(states.out).at(1).substr(0, 16), "0,0,0,0,0,0,0,1,") << "the free-flyer at the neutral pose";
+
+  const std::string path = file("template.csv", states.out);
+  const Outcome result = run({"torques", "--floating-base", model_path, "-"}, path);
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.err.find("outside"), std::string::npos) << result.err;
+  expectTorquesByName(model, path, result.out);
+
+  const fs::path piped = dir_ / "piped";
+  const std::string command = shellQuoted(GEARDYN_CLI) + " template --floating-base " + shellQuoted(model_path) +
+                              " 2>/dev/null | " + shellQuoted(GEARDYN_CLI) + " torques " + shellQuoted(model_path) +
+                              " --floating-base - 2>/dev/null >" + shellQuoted(piped.string());
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  EXPECT_EQ(readFile(piped), result.out);
+}
+
+TEST_F(Cli, FloatingBaseJointsAndHold) {
+  const std::string model_path = modelPath("mini_cheetah");
+  const geardyn::Model<double> model = loadMiniCheetah(true);
+  const int knee = model.jointIndex("FR_knee_joint"), hip = model.jointIndex("FR_hip_joint");
+  const std::string states = file("knee.csv", "t,q:FR_knee_joint,dq:FR_knee_joint,ddq:FR_knee_joint\n"
+                                              "0,1.2,3,-4\n1,0.4,-2,7\n");
+  // The free-flyer not in --joints: at the neutral pose, at rest.
+  const Outcome result = run({"torques", "--floating-base", "--joints", "FR_knee_joint", model_path, states});
+  ASSERT_EQ(result.status, 0) << result.err;
+  expectTorquesByName(model, states, result.out, {knee});
+
+  // --hold of the other joints at their indices in q (after the free-flyer's seven).
+  const Outcome held = run({"torques", "--floating-base", "--joints", "FR_knee_joint", "--hold", "FR_hip_joint=-0.5",
+                            model_path, states});
+  ASSERT_EQ(held.status, 0) << held.err;
+  geardyn::Data<double> data(model);
+  Eigen::VectorXd q = geardyn::neutral(model), dq = Eigen::VectorXd::Zero(model.nv()), ddq = dq;
+  q[model.coordinates(hip).idx_q] = -0.5;
+  q[model.coordinates(knee).idx_q] = 1.2;
+  dq[model.coordinates(knee).idx_v] = 3;
+  ddq[model.coordinates(knee).idx_v] = -4;
+  const Eigen::VectorXd tau = geardyn::rnea(model, data, q, dq, ddq, RotorModel::Complete);
+  const Strings first = splitCsv(held.out).at(1);
+  ASSERT_EQ(first.size(), 1u + model.nv());
+  for (int j = 0; j < model.nv(); ++j) {
+    EXPECT_LE(std::abs(toDouble(first[1 + j]) - tau[j]), 1e-12 * std::abs(tau[j])) << j;
+  }
+
+  // The free-flyer in --joints: its columns are read, the other joints held.
+  const Outcome with_root = run({"template", "--floating-base", "--joints", "root_joint,FR_knee_joint", model_path});
+  ASSERT_EQ(with_root.status, 0) << with_root.err;
+  EXPECT_EQ(lines(with_root.out).at(0),
+            "t,q:root_joint.x,q:root_joint.y,q:root_joint.z,q:root_joint.qx,q:root_joint.qy,q:root_joint.qz,"
+            "q:root_joint.qw,q:FR_knee_joint,dq:root_joint.vx,dq:root_joint.vy,dq:root_joint.vz,dq:root_joint.wx,"
+            "dq:root_joint.wy,dq:root_joint.wz,dq:FR_knee_joint,ddq:root_joint.vx,ddq:root_joint.vy,"
+            "ddq:root_joint.vz,ddq:root_joint.wx,ddq:root_joint.wy,ddq:root_joint.wz,ddq:FR_knee_joint");
+  const std::string trajectory = trajectoryPath("mini_cheetah");
+  const Outcome root_read =
+      run({"torques", "--floating-base", "--joints", "root_joint,FR_knee_joint", model_path, trajectory});
+  ASSERT_EQ(root_read.status, 0) << root_read.err;
+  expectTorquesByName(model, trajectory, root_read.out, {1, knee});
+
+  // A single value cannot set a pose.
+  expectFailure({"torques", "--floating-base", "--joints", "FR_knee_joint", "--hold", "root_joint=1", model_path, states},
+                2, "geardyn: torques: --hold: joint 'root_joint' is a free-flyer: one value cannot set its pose");
+  expectFailure({"torques", "--floating-base", "--joints", "root_joint", "--hold", "root_joint=0", model_path, states},
+                2, "--hold: joint 'root_joint' is a free-flyer");
+  expectFailure({"torques", "--joints", "root_joint", model_path, states}, 2,
+                "torques: --joints: 'root_joint' is not a moving joint of " + model_path);
+
+  // An SRDF group state that sets the free-flyer: ignored, with a warning.
+  const std::string srdf = file("cheetah.srdf", "<robot name=\"mini_cheetah\"><group_state name=\"stand\" group=\"all\">"
+                                                "<joint name=\"root_joint\" value=\"0 0 0.3 0 0 0 1\"/>"
+                                                "<joint name=\"FR_hip_joint\" value=\"-0.5\"/>"
+                                                "</group_state></robot>\n");
+  const Outcome stand = run({"torques", "--floating-base", "--srdf", srdf, "--joints", "FR_knee_joint", "--hold",
+                             "stand", model_path, states});
+  ASSERT_EQ(stand.status, 0) << stand.err;
+  EXPECT_NE(stand.err.find("geardyn: warning: " + srdf + ": group state 'stand' sets the free-flyer 'root_joint': "
+                                                         "ignored"),
+            std::string::npos)
+      << stand.err;
+  EXPECT_EQ(stand.out, held.out) << "FR_hip_joint held at -0.5, the free-flyer at the neutral pose";
+}
+
+TEST_F(Cli, FloatingBaseInfo) {
+  const geardyn::Model<double> model = loadMiniCheetah(true);
+  const Outcome result = run({"info", "--floating-base", modelPath("mini_cheetah")});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 4) << result.err;
+  const Strings out = lines(result.out);
+  ASSERT_GE(out.size(), 2u);
+  EXPECT_EQ(out[0], "Model " + modelPath("mini_cheetah") + ": 13 moving joints (nq = 19 coordinates, nv = 18 "
+                    "velocities), gravity [0, 0, -9.81] m/s^2 in the world frame (link 'universe')");
+  EXPECT_EQ(out[1], "floating base: free-flyer 'root_joint' from 'universe' to link 'trunk'");
+  EXPECT_EQ(result.out.find("fixed"), std::string::npos) << result.out;
+  for (const char* text : {"q:root_joint.x ... q:root_joint.qw", "dq:root_joint.vx ... dq:root_joint.wz",
+                           "tau:root_joint.fx ... tau:root_joint.nz"}) {
+    EXPECT_NE(result.out.find(text), std::string::npos) << text;
+  }
+  // The joints table: the free-flyer from the world link, without limits; no rotor.
+  EXPECT_EQ(words(lineStarting(result.out, "  1   root_joint ")),
+            (Strings{"1", "root_joint", "free-flyer", "universe", "-", "-", "-", "-"}));
+  EXPECT_EQ(words(lineStarting(result.out, "  1   root_joint     no rotor")), (Strings{"1", "root_joint", "no", "rotor"}));
+  EXPECT_EQ(words(lineStarting(result.out, "  1   trunk ")).at(1), "trunk") << "link 1 is the trunk";
+  // The comparison: one row per torque coordinate of the free-flyer, then the legs.
+  const Strings fx = words(lineStarting(result.out, "  1   root_joint.fx "));
+  ASSERT_EQ(fx.size(), 12u) << joined(fx);
+  EXPECT_EQ(Strings(fx.begin(), fx.begin() + 9),
+            (Strings{"1", "root_joint.fx", "[-1,", "1]", "m", "+-2", "m/s", "+-10", "m/s^2"}));
+  const Strings nz = words(lineStarting(result.out, "  1   root_joint.nz "));
+  ASSERT_EQ(nz.size(), 11u) << joined(nz);
+  EXPECT_EQ(Strings(nz.begin(), nz.begin() + 8),
+            (Strings{"1", "root_joint.nz", "random", "rotation", "+-2", "rad/s", "+-10", "rad/s^2"}));
+  std::size_t at = result.out.find("max|tau_complete - tau_usual|");
+  ASSERT_NE(at, std::string::npos);
+  for (const char* row : {"root_joint.fx", "root_joint.fy", "root_joint.fz", "root_joint.nx", "root_joint.ny",
+                          "root_joint.nz", "FR_abad_joint", "FR_hip_joint", "HL_knee_joint"}) {
+    at = result.out.find(" " + std::string(row) + " ", at);
+    ASSERT_NE(at, std::string::npos) << row;
+  }
+  // The linear momentum does not see the rotors' spin: the two models agree on the force.
+  EXPECT_LE(toDouble(fx.at(9)), 1e-9 * toDouble(fx.at(10))) << joined(fx);
+  EXPECT_EQ(run({"info", "--floating-base", modelPath("mini_cheetah")}).out, result.out) << "reproducible";
+}
+
+TEST_F(Cli, FixedBaseInfoSaysWhereTheModelIsFixed) {
+  geardyn::urdf::LoadReport report;
+  loadMiniCheetah(false, &report);
+  ASSERT_GT(report.fixed_root_mass, 0);
+  char mass[32];
+  std::snprintf(mass, sizeof mass, "%.6g", report.fixed_root_mass);
+  EXPECT_EQ(std::string(mass), "3.3") << "the trunk's URDF mass";
+  const Outcome result = run({"info", modelPath("mini_cheetah")});
+  ASSERT_EQ(result.status, 0) << result.err;
+  const Strings out = lines(result.out);
+  ASSERT_GE(out.size(), 3u);
+  EXPECT_EQ(out[0], "Model " + modelPath("mini_cheetah") + ": 12 moving joints, fixed base: link 'trunk', gravity "
+                    "[0, 0, -9.81] m/s^2 in the base frame");
+  const std::string said = out[1] + " " + out[2];
+  EXPECT_EQ(said.rfind("The model is fixed at link 'trunk': its " + std::string(mass) + " kg", 0), 0u) << said;
+  EXPECT_NE(said.find("do not move"), std::string::npos) << said;
+  EXPECT_NE(said.find("--floating-base puts it on a free-flyer joint, free to move"), std::string::npos) << said;
+
+  // A root link without mass: no such line (the bundled arms).
+  for (const char* robot : {"elbow", "puma560"}) {
+    const Outcome arm = run({"info", modelPath(robot)});
+    EXPECT_EQ(arm.out.find("The model is fixed"), std::string::npos) << robot;
+    EXPECT_NE(lines(arm.out).at(0).find("moving joints, fixed base: link '"), std::string::npos) << robot;
+  }
+}
+
+TEST_F(Cli, FixedBaseInfoOfTheElbowIsUnchanged) {
+  // The comparison of docs/cli.md: the same random draws in the same order as before the
+  // floating base (one value per joint for q, then dq, then ddq).
+  const Outcome result = run({"info", modelPath("elbow")});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(lines(result.out).at(0), "Model " + modelPath("elbow") + ": 3 moving joints, fixed base: link 'base', "
+                                                                     "gravity [0, 0, -9.81] m/s^2 in the base frame");
+  EXPECT_EQ(lines(result.out).at(1), "");
+  for (const char* row :
+       {"  1  shoulder_yaw    [-2.79253, 2.79253] rad   +-3 rad/s  +-10 rad/s^2  0.311069                       "
+        "43.9693            0.707%\n",
+        "  2  shoulder_pitch  [-0.785398, 3.92699] rad  +-3 rad/s  +-10 rad/s^2  0.253919                       "
+        "121.707            0.209%\n",
+        "  3  elbow           [-2.61799, 2.61799] rad   +-3 rad/s  +-10 rad/s^2  0.112324                       "
+        "21.3911            0.525%\n"}) {
+    EXPECT_NE(result.out.find(row), std::string::npos) << row << result.out;
+  }
+  EXPECT_EQ(result.out.find("free-flyer"), std::string::npos);
+}
+
+TEST_F(Cli, UrdfFloatingJointKeepsItsName) {
+  // A `floating` joint from a bodiless root makes the free-flyer, with or without
+  // --floating-base's option; its columns carry its own name.
+  const std::string model = file("floating.urdf", R"(<?xml version="1.0"?>
+<robot name="hopper">
+  <link name="world"/>
+  <joint name="float" type="floating"><parent link="world"/><child link="body"/></joint>
+  <link name="body">
+    <inertial><origin xyz="0 0 0.05"/><mass value="4"/><inertia ixx="0.04" iyy="0.05" izz="0.06" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="leg" type="prismatic">
+    <parent link="body"/><child link="foot"/><axis xyz="0 0 -1"/>
+    <limit lower="0" upper="0.3" velocity="2" effort="100"/>
+  </joint>
+  <link name="foot">
+    <inertial><mass value="0.5"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+</robot>
+)");
+  const Outcome states = run({"template", model});
+  ASSERT_EQ(states.status, 0) << states.err;
+  EXPECT_EQ(states.out, "t,q:float.x,q:float.y,q:float.z,q:float.qx,q:float.qy,q:float.qz,q:float.qw,q:leg,"
+                        "dq:float.vx,dq:float.vy,dq:float.vz,dq:float.wx,dq:float.wy,dq:float.wz,dq:leg,"
+                        "ddq:float.vx,ddq:float.vy,ddq:float.vz,ddq:float.wx,ddq:float.wy,ddq:float.wz,ddq:leg\n"
+                        "0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n");
+  const std::string path = file("states.csv", "q:float.x,q:float.y,q:float.z,q:float.qx,q:float.qy,q:float.qz,"
+                                              "q:float.qw,q:leg,dq:float.vx,dq:float.vy,dq:float.vz,dq:float.wx,"
+                                              "dq:float.wy,dq:float.wz,dq:leg,ddq:float.vx,ddq:float.vy,ddq:float.vz,"
+                                              "ddq:float.wx,ddq:float.wy,ddq:float.wz,ddq:leg\n"
+                                              "0.1,-0.2,0.5,0.1,0.2,-0.3,0.9273618495495703,0.1,"
+                                              "0.3,-0.1,0.2,1.5,-0.5,0.25,0.4,1,2,-3,0.5,-1,2,-4\n");
+  const Outcome result = run({"torques", model, path});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.err, "");
+  expectTorquesByName(geardyn::urdf::loadFile(model), path, result.out);
+  const Outcome described = run({"info", model});
+  ASSERT_EQ(described.status, 0) << described.err;
+  EXPECT_EQ(lines(described.out).at(1), "floating base: free-flyer 'float' from 'world' to link 'body'");
+  EXPECT_NE(described.out.find("in the world frame (link 'world')"), std::string::npos) << described.out;
+}
+
+TEST_F(Cli, FloatingBaseOptionInEveryHelp) {
+  for (const Strings& args : {Strings{"--help"}, Strings{"info", "--help"}, Strings{"template", "--help"},
+                              Strings{"torques", "--help"}}) {
+    const Outcome result = run(args);
+    EXPECT_NE(result.out.find("--floating-base"), std::string::npos) << args[0] << " " << args.back();
+  }
 }
 
 // ---- streaming: memory independent of the number of rows ------------------------------
