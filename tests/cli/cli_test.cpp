@@ -179,7 +179,10 @@ void expectTorques(const geardyn::Model<double>& model, RotorModel mode, const s
     }
     return -1;
   };
-  const int n = model.nv();
+  // One coordinate per joint (a fixed base); expectTorquesByName handles a free-flyer.
+  ASSERT_FALSE(model.hasFloatingBase());
+  const int n = model.jointCount();
+  ASSERT_EQ(model.nv(), n);
   const int time = column("t");
   Strings expected_header;
   if (time >= 0) expected_header.push_back("t");
@@ -336,7 +339,8 @@ TEST_P(Bundled, InfoListsTheModelAndIsReproducible) {
 TEST_P(Bundled, TemplatePipedIntoTorquesGivesTheZeroStateTorques) {
   const std::string model_path = modelPath(GetParam());
   const geardyn::Model<double> model = geardyn::urdf::loadFile(model_path);
-  const int n = model.nv();
+  ASSERT_FALSE(model.hasFloatingBase()) << "FloatingBaseTemplatePipedIntoTorques covers a free-flyer";
+  const int n = model.jointCount();
   const Outcome states = run({"template", model_path});
   ASSERT_EQ(states.status, 0) << states.err;
   EXPECT_EQ(states.err, "");
