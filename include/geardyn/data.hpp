@@ -36,6 +36,16 @@ template <class Scalar> struct Data {
         coriolis(MatrixX<Scalar>::Zero(nv, nv)),
         ddq(VectorX<Scalar>::Zero(nv)),
         composite(joint_count + 1),
+        link_velocity(Matrix6X<Scalar>::Zero(6, joint_count + 1)),
+        link_acceleration(Matrix6X<Scalar>::Zero(6, joint_count + 1)),
+        subtree_inertia(joint_count + 1),
+        total_mass(0),
+        com(Vector3<Scalar>::Zero()),
+        com_velocity(Vector3<Scalar>::Zero()),
+        com_acceleration(Vector3<Scalar>::Zero()),
+        com_jacobian(Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, nv)),
+        centroidal_momentum(Vector6<Scalar>::Zero()),
+        centroidal_momentum_matrix(Matrix6X<Scalar>::Zero(6, nv)),
         regressor(MatrixX<Scalar>::Zero(nv, kParametersPerJoint * joint_count)),
         aba_workspace(model) {}
 
@@ -88,6 +98,32 @@ template <class Scalar> struct Data {
   /// The composite rigid body of the subtree of link i, about the origin of frame i, in
   /// frame i (massMatrix).
   std::vector<spatial::Inertia<Scalar>> composite;
+
+  // ---- frame kinematics (frames.hpp, centroidal.hpp) ----
+  /// Column i: v_i, the spatial velocity [v; ω] of link i in frame i (v: of the body point
+  /// at the origin of frame i; Pinocchio's data.v[i]); column 0, the world's, is zero
+  /// (forwardKinematics with v, frameJacobianTimeVariation, centerOfMass with v,
+  /// centroidalMomentum).
+  Matrix6X<Scalar> link_velocity;
+  /// Column i: a_i = v̇_i, the spatial acceleration of link i in frame i, without gravity
+  /// (Pinocchio's data.a[i]; forwardKinematics and centerOfMass with a).
+  Matrix6X<Scalar> link_acceleration;
+  /// The augmented links of the subtree of link i together, about the world's origin in
+  /// world axes (centerOfMassJacobian, centroidalMomentumMatrix; entry 0 the whole robot).
+  std::vector<spatial::Inertia<Scalar>> subtree_inertia;
+  /// The mass of augmented links 1..n (the moving bodies) and their centre of mass, its
+  /// velocity and acceleration, in the world (centerOfMass, centerOfMassJacobian,
+  /// centroidalMomentum, centroidalMomentumMatrix).
+  Scalar total_mass;
+  Vector3<Scalar> com, com_velocity, com_acceleration;
+  /// J_com (3 × nv): ċ = J_com v (centerOfMassJacobian).
+  Eigen::Matrix<Scalar, 3, Eigen::Dynamic> com_jacobian;
+  /// h_G = [linear; angular about the centre of mass], world axes (centroidalMomentum;
+  /// Pinocchio's data.hg).
+  Vector6<Scalar> centroidal_momentum;
+  /// A_G (6 × nv): h_G = A_G v (centroidalMomentumMatrix; Pinocchio's data.Ag).
+  Matrix6X<Scalar> centroidal_momentum_matrix;
+  // ---- end ----
 
   // ---- regressor (regressor.hpp) ----
   /// Y(q, q̇, q̈) of the last regressor call: nv × 11n, τ = Y π (eqs 32–34).

@@ -10,6 +10,8 @@
 #include "geardyn/data.hpp"
 #include "geardyn/kinematics.hpp"
 #include "geardyn/configuration.hpp"
+#include "geardyn/frames.hpp"
+#include "geardyn/centroidal.hpp"
 #include "geardyn/rnea.hpp"
 #include "geardyn/dynamics.hpp"
 #include "geardyn/coriolis.hpp"
