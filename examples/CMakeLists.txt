@@ -25,7 +25,7 @@ endfunction()
 
 geardyn_add_example(geardyn-elbow elbow/main.cpp)
 
-# Needs the URDF component for the bundled PUMA 560.
+# Need the URDF component for the bundled PUMA 560 and Mini Cheetah.
 if(TARGET geardyn::urdf)
   geardyn_add_example(geardyn-simulate simulate/main.cpp)
   target_link_libraries(geardyn-simulate PRIVATE geardyn::urdf)
@@ -33,4 +33,7 @@ if(TARGET geardyn::urdf)
   geardyn_add_example(geardyn-identify identify/main.cpp)
   target_link_libraries(geardyn-identify PRIVATE geardyn::urdf)
   target_compile_definitions(geardyn-identify PRIVATE GEARDYN_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  geardyn_add_example(geardyn-legged legged/main.cpp)
+  target_link_libraries(geardyn-legged PRIVATE geardyn::urdf)
+  target_compile_definitions(geardyn-legged PRIVATE GEARDYN_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

@@ -123,6 +123,19 @@ if(GEARDYN_BUILD_EXAMPLES AND TARGET geardyn::urdf)
 endif()
 # ---- end of the identification example ------------------------------------------
 
+# ---- The legged example (tests/examples/legged_test.cmake) ----------------------
+# Runs geardyn-legged and checks its claims: the usual model's trunk and joints off at
+# touch-down, each model's angular momentum and energy bookkeeping kept, torque differences.
+if(GEARDYN_BUILD_EXAMPLES AND TARGET geardyn::urdf)
+  add_test(NAME legged_example
+    COMMAND "${CMAKE_COMMAND}" "-DLEGGED=$<TARGET_FILE:geardyn-legged>"
+      "-DMODEL=${PROJECT_SOURCE_DIR}/examples/models/mini_cheetah.urdf"
+      "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/examples/legged"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/examples/legged_test.cmake")
+  set_tests_properties(legged_example PROPERTIES TIMEOUT 120)
+endif()
+# ---- end of the legged example --------------------------------------------------
+
 # ---- README example -----------------------------------------------------------
 # The program in README.md between the readme-example markers must build and
 # exit 0 (see cmake/geardynReadmeExample.cmake for the format).
