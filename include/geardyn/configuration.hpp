@@ -80,16 +80,17 @@ template <class Scalar> Vector6<Scalar> logarithm(const Placement<Scalar>& pose)
   return twist;
 }
 
-/// v − ½ [φ, v] + 1/12 [φ, [φ, v]], the inverse of the differential of exp at φ applied to v,
-/// to the order a fourth-order Runge–Kutta–Munthe-Kaas step needs, on the free-flyer's
-/// block of q̇ (the other coordinates add, their block stays v).
+/// v + ½ [φ, v] + 1/12 [φ, [φ, v]]: φ̇ for the body twist v of q ⊕ φ (integrate multiplies
+/// exp(φ) on the right, whose twist is J_r(φ) φ̇, J_r = 1 − ½ ad_φ + …), to the order a
+/// fourth-order Runge–Kutta–Munthe-Kaas step needs, on the free-flyer's block of q̇ (the
+/// other coordinates add, their block stays v).
 template <class Scalar>
 VectorX<Scalar> dexpInverse(const Model<Scalar>& model, const VectorX<Scalar>& phi, const VectorX<Scalar>& v) {
   VectorX<Scalar> out = v;
   if (!model.hasFloatingBase()) return out;
   const Vector6<Scalar> p = phi.template head<6>(), u = v.template head<6>();
   const Vector6<Scalar> once = spatial::crossMotion<Scalar>(p, u);
-  out.template head<6>() += Scalar(-0.5) * once + spatial::crossMotion<Scalar>(p, once) / Scalar(12);
+  out.template head<6>() += Scalar(0.5) * once + spatial::crossMotion<Scalar>(p, once) / Scalar(12);
   return out;
 }
 

@@ -81,8 +81,8 @@ struct GroupState {
   std::string group;
   /// The values of the model's moving joints it sets, by name, in document order.
   std::vector<std::pair<std::string, double>> values;
-  /// The joints it names that are not moving joints of the model (fixed joints, a
-  /// floating root joint added by other tools, typos): not applied.
+  /// The joints it names that are not moving joints of the model (fixed joints, typos)
+  /// or are the free-flyer (whose pose is not one value): not applied.
   std::vector<std::string> ignored;
 };
 

@@ -269,6 +269,10 @@ class Loader {
     diagnostics.throwIfErrors();
     for (const detail::SrdfRotor& row : srdf.rotors) {
       const std::string owner = "<rotor_params> joint '" + row.joint + "'";
+      if (isFreeFlyer(row.joint)) {
+        diagnostics.warning(row.line, owner + " is the free-flyer, which has no motor: ignored");
+        continue;
+      }
       if (!moving_index_.count(row.joint)) {
         diagnostics.warning(row.line, owner + (index_.joints.count(row.joint) ? " is fixed" : " is not a joint of " +
                                                                                                  diagnostics_.source()) +
@@ -294,7 +298,7 @@ class Loader {
     for (const detail::SrdfGroupState& state : srdf.group_states) {
       GroupState out{state.name, state.group, {}, {}};
       for (const detail::SrdfJointValue& value : state.joints) {
-        if (!moving_index_.count(value.joint)) {
+        if (!moving_index_.count(value.joint) || isFreeFlyer(value.joint)) {
           out.ignored.push_back(value.joint);
         } else if (value.values.size() != 1) {
           diagnostics.error(value.line, "<group_state name='" + state.name + "'> joint '" + value.joint +
@@ -310,6 +314,14 @@ class Loader {
       group_states_.push_back(out);
     }
     diagnostics.throwIfErrors();
+  }
+
+  // Whether `joint` names the free-flyer: root_joint with LoadOptions::floating_base, or a
+  // URDF floating joint.
+  bool isFreeFlyer(const std::string& joint) const {
+    if (options_.floating_base && joint == "root_joint") return true;
+    const auto moving = moving_index_.find(joint);
+    return moving != moving_index_.end() && moving_[moving->second].joint->type == ::urdf::Joint::FLOATING;
   }
 
   // Depth first from the root, the children of a link in document order: each moving
