@@ -55,7 +55,7 @@ option(GEARDYN_UNITY_TESTS "Compile the unit tests as unity batches" ON)
 set(unit_test_dynamics aba_test.cpp coriolis_test.cpp regressor_test.cpp dynamics_test.cpp
   properties_test.cpp frames_test.cpp)
 set(unit_test_models limits_test.cpp rnea_reference_test.cpp elbow_test.cpp validation_test.cpp
-  reference/reference_selftest.cpp)
+  floating_test.cpp reference/reference_selftest.cpp)
 geardyn_add_test(unit_test ${unit_test_dynamics})
 if(TARGET geardyn::urdf)
   list(APPEND unit_test_models urdf_test.cpp)

@@ -4,6 +4,7 @@
 // chains and trees; the rotor mounts it accepts and refuses; sizes, scalars, wrenches.
 #include "reference/lagrange.hpp"
 #include "reference/random_robot.hpp"
+#include "support/random_case.hpp"
 #include "support/from_reference.hpp"
 #include "support/rnea_columns.hpp"
 #include "support/relative_error.hpp"
@@ -32,29 +33,22 @@ const RefMode kModes[] = {RefMode::Complete, RefMode::Approximate, RefMode::Rigi
 
 using geardyn_test::relativeError;
 
-struct Case {
-  RefRobot robot;
-  VectorXd q, dq, tau;
-};
+using geardyn_test::RandomCase;
 
 // Model `index`: 1..12 joints, chains and trees, some random gravity directions, random
 // rotor axes (along, across and oblique to the joint), prismatic joints. Rotors on the
-// parent (foreign_mount = 0) or, with the given probability, on any link.
-Case randomCase(int index, double foreign_mount, double prismatic = 0.2) {
-  std::mt19937 rng(5000 + index);
-  geardyn_test::RandomRobotOptions options;
-  options.dof = 1 + static_cast<int>(rng() % 12);
-  options.tree = index % 2 == 1;
-  options.random_gravity = index % 3 == 0;
-  options.foreign_mount_probability = foreign_mount;
-  options.prismatic_probability = prismatic;
-  Case c;
-  c.robot = geardyn_test::randomRobot(rng, options);
-  const int n = options.dof;
-  c.q = geardyn_test::randomVector(rng, n, 3.0);
-  c.dq = geardyn_test::randomVector(rng, n, 2.0);
-  c.tau = geardyn_test::randomVector(rng, n, 20.0);
-  return c;
+// parent (foreign_mount = 0) or, with the given probability, on any link. τ in ±20.
+RandomCase randomCase(int index, double foreign_mount, double prismatic = 0.2) {
+  geardyn_test::CaseOptions options;
+  options.seed = 5000 + index;
+  options.robot.dof = 0;
+  options.robot.tree = index % 2 == 1;
+  options.robot.random_gravity = index % 3 == 0;
+  options.robot.foreign_mount_probability = foreign_mount;
+  options.robot.prismatic_probability = prismatic;
+  options.third = geardyn_test::Third::Torque;
+  options.third_scale = 20.0;
+  return geardyn_test::randomCase(options);
 }
 
 // Where rotor i's stator sits, relative to joint i (written from the description).
@@ -85,7 +79,7 @@ double expectRoundTrip(double foreign_mount, double prismatic, geardyn_test::Rot
   int count = 0;
   double worst = 0;
   for (int index = 0; index < models; ++index) {
-    const Case c = randomCase(index, foreign_mount, prismatic);
+    const RandomCase c = randomCase(index, foreign_mount, prismatic);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot, bodies);
     geardyn::Data<double> data(model);
     const RotorModel rotor_model = geardyn_test::toRotorModel(mode);
@@ -120,7 +114,7 @@ TEST(Aba, EqualsLagrangeForwardDynamics) {
   int prismatic = 0, trees = 0, across = 0, coupled = 0;
   double worst = 0;
   for (int index = 0; index < kRandomModels; ++index) {
-    const Case c = randomCase(index, 0.0);
+    const RandomCase c = randomCase(index, 0.0);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const VectorXd zero = VectorXd::Zero(model.nv());
@@ -156,7 +150,7 @@ TEST(Aba, EqualsTheMassMatrixPaths) {
   // Against B from n rnea columns and against forwardDynamics (massMatrix + Cholesky);
   // rotors on any link.
   for (int index = 0; index < 40; ++index) {
-    const Case c = randomCase(index, 0.5);
+    const RandomCase c = randomCase(index, 0.5);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const VectorXd zero = VectorXd::Zero(model.nv());
@@ -175,7 +169,7 @@ TEST(Aba, EqualsTheMassMatrixPaths) {
 
 TEST(Aba, InvertsRneaWithExternalWrenches) {
   for (int index = 0; index < 40; ++index) {
-    const Case c = randomCase(index, 0.5);
+    const RandomCase c = randomCase(index, 0.5);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     std::mt19937 rng(300 + index);
@@ -199,7 +193,7 @@ TEST(Aba, RotorsOnAnyLink) {
   int kinds[7] = {}, meet_at_base = 0;
   double worst = 0;
   for (int index = 0; index < kModels; ++index) {
-    const Case c = randomCase(index, 0.7, index % 4 == 0 ? 0.6 : 0.2);
+    const RandomCase c = randomCase(index, 0.7, index % 4 == 0 ? 0.6 : 0.2);
     for (int i = 1; i <= static_cast<int>(c.robot.joints.size()); ++i) {
       const Mount kind = mountKind(c.robot, i);
       ++kinds[int(kind)];
@@ -378,7 +372,7 @@ TEST(Aba, SizesAreChecked) {
 
 TEST(Aba, FloatAgreesWithDouble) {
   for (int index = 0; index < 20; ++index) {
-    const Case c = randomCase(index, 0.0);
+    const RandomCase c = randomCase(index, 0.0);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     const geardyn::Model<float> model_f = model.cast<float>();
     geardyn::Data<double> data(model);

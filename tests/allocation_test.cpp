@@ -1,6 +1,7 @@
 // rnea and the other hot paths allocate nothing on the heap: every malloc in this binary
 // is counted.
 #include "reference/random_robot.hpp"
+#include "support/random_case.hpp"
 #include "support/from_reference.hpp"
 
 #include <geardyn/geardyn.hpp>
@@ -81,17 +82,16 @@ struct Case {
   Eigen::VectorXd q, dq, third;
 };
 
-Case randomCase(unsigned seed, int dof, bool tree, double foreign_mount_probability) {
-  std::mt19937 rng(seed);
-  geardyn_test::RandomRobotOptions options;
-  options.dof = dof;
-  options.tree = tree;
-  options.foreign_mount_probability = foreign_mount_probability;
-  Case c{geardyn_test::toModel(geardyn_test::randomRobot(rng, options)), {}, {}, {}};
-  c.q = geardyn_test::randomVector(rng, dof, 2.0);
-  c.dq = geardyn_test::randomVector(rng, dof, 2.0);
-  c.third = geardyn_test::randomVector(rng, dof, 2.0);
-  return c;
+Case randomCase(unsigned seed, int dof, bool tree, double foreign_mount_probability, bool floating = false) {
+  geardyn_test::CaseOptions options;
+  options.seed = seed;
+  options.robot.floating_base = floating;
+  options.robot.dof = dof;
+  options.robot.tree = tree;
+  options.robot.foreign_mount_probability = foreign_mount_probability;
+  options.q_scale = options.third_scale = 2.0;
+  const geardyn_test::RandomCase c = geardyn_test::randomCase(options);
+  return {geardyn_test::toModel(c.robot), c.q, c.dq, c.ddq};
 }
 
 // Ten calls of `call(rotor_model)`, which returns a checksum of its results, in each of the
@@ -160,6 +160,36 @@ TEST(Allocation, AbaAllocatesNothing) {
         },
         ", foreign mounts " + std::to_string(foreign_mount_probability));
   }
+}
+
+// A floating base, rotors in the trunk and on any link: every algorithm and the frame
+// kinematics.
+TEST(Allocation, FloatingBaseAndFrameKinematicsAllocateNothing) {
+  const Case c = randomCase(11, 9, true, 0.4, true);
+  ASSERT_TRUE(c.model.hasFloatingBase());
+  geardyn::Data<double> data(c.model);
+  const int nv = c.model.nv();
+  geardyn::Matrix6X<double> J(6, nv), dJ(6, nv);
+  const int frame = c.model.jointCount();
+  expectNoAllocation([&](geardyn::RotorModel rotor_model) {
+    double sum = geardyn::rnea(c.model, data, c.q, c.dq, c.third, rotor_model).sum() +
+                 geardyn::aba(c.model, data, c.q, c.dq, c.third, rotor_model).sum() +
+                 geardyn::massMatrix(c.model, data, c.q, rotor_model).sum() +
+                 geardyn::coriolisMatrix(c.model, data, c.q, c.dq, rotor_model).sum() +
+                 geardyn::forwardDynamics(c.model, data, c.q, c.dq, c.third, rotor_model).sum() +
+                 geardyn::velocityTerms(c.model, data, c.q, c.dq, rotor_model).sum() +
+                 geardyn::gravity(c.model, data, c.q).sum() +
+                 geardyn::regressor(c.model, data, c.q, c.dq, c.third, rotor_model).sum() +
+                 geardyn::kineticEnergy(c.model, data, c.q, c.dq, rotor_model) +
+                 geardyn::centroidalMomentum(c.model, data, c.q, c.dq, rotor_model).sum() +
+                 geardyn::centroidalMomentumMatrix(c.model, data, c.q, rotor_model).sum() +
+                 geardyn::centerOfMassJacobian(c.model, data, c.q).sum();
+    geardyn::forwardKinematics(c.model, data, c.q, c.dq, c.third);
+    sum += geardyn::frameClassicalAcceleration(c.model, data, frame, geardyn::ReferenceFrame::LocalWorldAligned).sum();
+    geardyn::frameJacobian(c.model, data, c.q, frame, geardyn::ReferenceFrame::World, J);
+    geardyn::frameJacobianTimeVariation(c.model, data, c.q, c.dq, frame, geardyn::ReferenceFrame::Local, dJ);
+    return sum + J.sum() + dJ.sum() + geardyn::centerOfMass(c.model, data, c.q, c.dq, c.third).sum();
+  });
 }
 
 }  // namespace

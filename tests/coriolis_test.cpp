@@ -3,6 +3,7 @@
 // velocity terms, and Ḃ − 2C skew-symmetric, on random chains and trees in the three
 // rotor models.
 #include "elbow_closed_form.hpp"
+#include "support/random_case.hpp"
 #include "support/elbow_model.hpp"
 #include "reference/lagrange.hpp"
 #include "reference/random_robot.hpp"
@@ -35,25 +36,17 @@ constexpr double kRelativeTolerance = 1e-9;
 
 using geardyn_test::relativeError;
 
-struct Case {
-  RefRobot robot;
-  VectorXd q, dq;
-};
+using geardyn_test::RandomCase;
 
 // Chains and trees alternate; up to 12 joints, prismatic joints, rotors on any link with
 // random axes (random_robot.hpp).
-Case randomCase(int index) {
-  std::mt19937 rng(5000 + index);
-  geardyn_test::RandomRobotOptions options;
-  options.dof = 1 + static_cast<int>(rng() % 12);
-  options.tree = index % 2 == 1;
-  options.random_gravity = index % 3 == 0;
-  Case c;
-  c.robot = geardyn_test::randomRobot(rng, options);
-  const int n = static_cast<int>(c.robot.joints.size());
-  c.q = geardyn_test::randomVector(rng, n, 3.0);
-  c.dq = geardyn_test::randomVector(rng, n, 2.0);
-  return c;
+RandomCase randomCase(int index) {
+  geardyn_test::CaseOptions options;
+  options.seed = 5000 + index;
+  options.robot.dof = 0;
+  options.robot.tree = index % 2 == 1;
+  options.robot.random_gravity = index % 3 == 0;
+  return geardyn_test::randomCase(options);
 }
 
 // Ḃ = Σ_k ∂B/∂q_k q̇_k, exact: the reference's automatic derivatives of eq 14.
@@ -72,7 +65,7 @@ void expectMatchesReference(geardyn_test::RotorBodies bodies, RefMode mode, cons
   Worst worst;
   int rotors_off_parent = 0, rotors_below_joint = 0, prismatic = 0, trees = 0, coupled = 0;
   for (int index = 0; index < kRandomModels; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot, bodies);
     geardyn::Data<double> data(model);
     const RotorModel rotor_model = geardyn_test::toRotorModel(mode);
@@ -183,7 +176,7 @@ TEST(Coriolis, ElbowEqualsSectionSevenClosedForm) {
 TEST(Coriolis, ApproximateEqualsRigid) {
   // The usual model's k_r² I_m on B's diagonal is constant: no C of its own.
   for (int index = 0; index < 20; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const MatrixXd approximate = geardyn::coriolisMatrix(model, data, c.q, c.dq, RotorModel::Approximate);
@@ -197,7 +190,7 @@ TEST(Coriolis, SkewSymmetryWithFiniteDifferenceOfB) {
   const double h = 1e-5;
   double worst = 0;
   for (int index = 0; index < 40; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     for (const RotorModel rotor_model : {RotorModel::Complete, RotorModel::Approximate, RotorModel::Rigid}) {
@@ -218,7 +211,7 @@ TEST(Coriolis, SkewSymmetryWithFiniteDifferenceOfB) {
 TEST(Coriolis, MatrixIsLinearInVelocityAndSymmetricInItsTwoArguments) {
   // C(q, u) w = C(q, w) u: the Christoffel symbols Γ_ijk are symmetric in j, k.
   for (int index = 0; index < 20; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     std::mt19937 rng(900 + index);
@@ -235,7 +228,7 @@ TEST(Coriolis, MatrixIsLinearInVelocityAndSymmetricInItsTwoArguments) {
 }
 
 TEST(Coriolis, ReturnsDataCoriolis) {
-  const Case c = randomCase(3);
+  const RandomCase c = randomCase(3);
   const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
   geardyn::Data<double> data(model);
   const Eigen::MatrixXd& C = geardyn::coriolisMatrix(model, data, c.q, c.dq);
@@ -249,7 +242,7 @@ TEST(Coriolis, ReturnsDataCoriolis) {
 }
 
 TEST(Coriolis, ZeroVelocityGivesZero) {
-  const Case c = randomCase(4);
+  const RandomCase c = randomCase(4);
   const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
   geardyn::Data<double> data(model);
   const VectorXd zero = VectorXd::Zero(model.nv());
@@ -257,7 +250,7 @@ TEST(Coriolis, ZeroVelocityGivesZero) {
 }
 
 TEST(Coriolis, SizeErrorsNameTheArgument) {
-  const Case c = randomCase(6);
+  const RandomCase c = randomCase(6);
   const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
   const int n = model.nv();
   geardyn::Data<double> data(model);
@@ -284,7 +277,7 @@ TEST(Coriolis, SizeErrorsNameTheArgument) {
 
 TEST(Coriolis, FloatAgreesWithDouble) {
   for (int index = 0; index < 30; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const geardyn::Model<float> model_float = model.cast<float>();

@@ -2,6 +2,7 @@
 // eqs 13–18 (tests/reference/lagrange.hpp), the mode identities, and energy conservation.
 #include "reference/lagrange.hpp"
 #include "reference/random_robot.hpp"
+#include "support/random_case.hpp"
 #include "support/from_reference.hpp"
 #include "support/relative_error.hpp"
 
@@ -19,23 +20,17 @@ using Eigen::VectorXd;
 
 constexpr int kRandomModels = 120;
 
-struct Case {
-  geardyn_test::RefRobot robot;
-  VectorXd q, dq, tau;
-};
+using geardyn_test::RandomCase;
 
-Case randomCase(int index) {
-  std::mt19937 rng(9000 + index);
-  geardyn_test::RandomRobotOptions options;
-  options.dof = 1 + index % 12;
-  options.tree = index % 2 == 1;
-  options.random_gravity = index % 3 == 0;
-  Case c;
-  c.robot = geardyn_test::randomRobot(rng, options);
-  c.q = geardyn_test::randomVector(rng, options.dof, 3.0);
-  c.dq = geardyn_test::randomVector(rng, options.dof, 2.0);
-  c.tau = geardyn_test::randomVector(rng, options.dof, 20.0);
-  return c;
+RandomCase randomCase(int index) {
+  geardyn_test::CaseOptions options;
+  options.seed = 9000 + index;
+  options.robot.dof = 1 + index % 12;
+  options.robot.tree = index % 2 == 1;
+  options.robot.random_gravity = index % 3 == 0;
+  options.third = geardyn_test::Third::Torque;
+  options.third_scale = 20.0;
+  return geardyn_test::randomCase(options);
 }
 
 using geardyn_test::relativeError;
@@ -44,7 +39,7 @@ const RefMode kModes[] = {RefMode::Complete, RefMode::Approximate, RefMode::Rigi
 
 TEST(Dynamics, MassMatrixEqualsLagrange) {
   for (int index = 0; index < kRandomModels; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     for (const RefMode mode : kModes) {
@@ -57,7 +52,7 @@ TEST(Dynamics, MassMatrixEqualsLagrange) {
 
 TEST(Dynamics, MassMatrixIsSymmetricPositiveDefinite) {
   for (int index = 0; index < 30; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const MatrixXd B = geardyn::massMatrix(model, data, c.q);
@@ -68,7 +63,7 @@ TEST(Dynamics, MassMatrixIsSymmetricPositiveDefinite) {
 
 TEST(Dynamics, GravityAndNonlinearEffectsEqualLagrange) {
   for (int index = 0; index < kRandomModels; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const VectorXd g = geardyn_test::gravityVector(c.robot, c.q);
@@ -84,7 +79,7 @@ TEST(Dynamics, GravityAndNonlinearEffectsEqualLagrange) {
 
 TEST(Dynamics, ForwardDynamicsInvertsRnea) {
   for (int index = 0; index < kRandomModels; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     for (const RefMode mode : kModes) {
@@ -103,7 +98,7 @@ TEST(Dynamics, ForwardDynamicsInvertsRnea) {
 
 TEST(Dynamics, EnergiesEqualLagrange) {
   for (int index = 0; index < kRandomModels; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     for (const RefMode mode : kModes) {
@@ -119,7 +114,7 @@ TEST(Dynamics, EnergiesEqualLagrange) {
 
 TEST(Dynamics, ApproximateDiffersFromCompleteByTheCouplingAndIsRigidPlusArmature) {
   for (int index = 0; index < 40; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const MatrixXd complete = geardyn::massMatrix(model, data, c.q, RotorModel::Complete);

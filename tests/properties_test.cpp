@@ -1,6 +1,7 @@
 // Physical limits and identities of rnea: vanishing rotor inertia, the rigid model,
 // power balance, augmented links, derivatives by automatic differentiation, float.
 #include "reference/random_robot.hpp"
+#include "support/random_case.hpp"
 #include "support/from_reference.hpp"
 #include "support/rnea_columns.hpp"
 #include "support/relative_error.hpp"
@@ -19,35 +20,26 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-struct Case {
-  geardyn_test::RefRobot robot;
-  VectorXd q, dq, ddq;
-};
+using geardyn_test::RandomCase;
 
-Case randomCase(int index, int dof = 0) {
-  std::mt19937 rng(5000 + index);
-  geardyn_test::RandomRobotOptions options;
-  options.dof = dof > 0 ? dof : 1 + index % 12;
-  options.tree = index % 2 == 0;
-  Case c;
-  c.robot = geardyn_test::randomRobot(rng, options);
-  const int n = options.dof;
-  c.q = geardyn_test::randomVector(rng, n, 3.0);
-  c.dq = geardyn_test::randomVector(rng, n, 2.0);
-  c.ddq = geardyn_test::randomVector(rng, n, 5.0);
-  return c;
+RandomCase randomCase(int index, int dof = 0) {
+  geardyn_test::CaseOptions options;
+  options.seed = 5000 + index;
+  options.robot.dof = dof > 0 ? dof : 1 + index % 12;
+  options.robot.tree = index % 2 == 0;
+  return geardyn_test::randomCase(options);
 }
 
 using geardyn_test::relativeError;
 
-VectorXd rneaOf(const geardyn::Model<double>& model, const Case& c, RotorModel rotor_model) {
+VectorXd rneaOf(const geardyn::Model<double>& model, const RandomCase& c, RotorModel rotor_model) {
   geardyn::Data<double> data(model);
   return geardyn::rnea(model, data, c.q, c.dq, c.ddq, rotor_model);
 }
 
 TEST(Limits, ZeroRotorInertiaGivesTheClassicalRnea) {
   for (int index = 0; index < 40; ++index) {
-    Case c = randomCase(index);
+    RandomCase c = randomCase(index);
     for (auto& joint : c.robot.joints) joint.rotor_axial = 0.0;
     const VectorXd classical = rneaOf(geardyn_test::toModel(c.robot, RotorBodies::LumpedWithoutRotors), c,
                                       RotorModel::Complete);
@@ -60,7 +52,7 @@ TEST(Limits, ZeroRotorInertiaGivesTheClassicalRnea) {
 
 TEST(Limits, RigidModelIsTheModelWithoutMotorData) {
   for (int index = 0; index < 40; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const VectorXd without_motors = rneaOf(geardyn_test::toModel(c.robot, RotorBodies::LumpedWithoutRotors), c,
                                            RotorModel::Complete);
     EXPECT_LT(relativeError(rneaOf(geardyn_test::toModel(c.robot), c, RotorModel::Rigid), without_motors), 1e-12);
@@ -69,7 +61,7 @@ TEST(Limits, RigidModelIsTheModelWithoutMotorData) {
 
 TEST(Limits, ApproximateIsRigidPlusReflectedInertiaOnTheDiagonal) {
   for (int index = 0; index < 40; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     VectorXd reflected = VectorXd::Zero(model.nv());
     for (int i = 0; i < model.nv(); ++i) {
@@ -89,7 +81,7 @@ double kineticEnergy(const geardyn::Model<double>& model, const VectorXd& q, con
 TEST(PowerBalance, JointPowerEqualsRateOfKineticEnergy) {
   // Along q(t) = q0 + a sin(w t) + b t: q̇ᵀ(τ − g(q)) = dT/dt (central differences).
   for (int index = 0; index < 20; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const VectorXd a = c.dq, b = 0.3 * c.ddq;
@@ -159,7 +151,7 @@ TEST(AutoDiff, DerivativesEqualCentralDifferences) {
   using Derivatives = Eigen::Matrix<double, 2 * n, 1>;
   using AD = Eigen::AutoDiffScalar<Derivatives>;
   for (int index = 0; index < 10; ++index) {
-    const Case c = randomCase(index, n);
+    const RandomCase c = randomCase(index, n);
     const auto model = geardyn_test::toModel(c.robot);
     const auto model_ad = model.cast<AD>();
     geardyn::Data<AD> data_ad(model_ad);
@@ -192,7 +184,7 @@ TEST(AutoDiff, DerivativesEqualCentralDifferences) {
 
 TEST(Float, AgreesWithDouble) {
   for (int index = 0; index < 30; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     const auto model_float = model.cast<float>();
     geardyn::Data<float> data(model_float);
@@ -203,13 +195,13 @@ TEST(Float, AgreesWithDouble) {
 }
 
 TEST(Cast, DoubleToDoubleIsExact) {
-  const Case c = randomCase(5);
+  const RandomCase c = randomCase(5);
   const auto model = geardyn_test::toModel(c.robot);
   EXPECT_EQ(rneaOf(model.cast<double>(), c, RotorModel::Complete), rneaOf(model, c, RotorModel::Complete));
 }
 
 TEST(Gravity, WithGravityChangesOnlyGravity) {
-  const Case c = randomCase(8);
+  const RandomCase c = randomCase(8);
   const auto model = geardyn_test::toModel(c.robot);
   const Vector3d tilted(1.0, -2.0, -9.0);
   const auto other = model.withGravity(tilted);

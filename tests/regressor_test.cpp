@@ -4,6 +4,7 @@
 // elbow of Section 7, docs/regressor.md) and identification.
 #include "reference/lagrange.hpp"
 #include "reference/random_robot.hpp"
+#include "support/random_case.hpp"
 #include "support/elbow_model.hpp"
 #include "support/from_reference.hpp"
 #include "support/relative_error.hpp"
@@ -26,24 +27,16 @@ using Eigen::VectorXd;
 constexpr int kRandomModels = 120;
 constexpr int kP = geardyn::kParametersPerJoint;
 
-struct Case {
-  geardyn_test::RefRobot robot;
-  VectorXd q, dq, ddq;
-};
+using geardyn_test::RandomCase;
 
-Case randomCase(int index, double foreign_mount_probability = 0.3) {
-  std::mt19937 rng(7000 + index);
-  geardyn_test::RandomRobotOptions options;
-  options.dof = 1 + index % 12;
-  options.tree = index % 2 == 1;
-  options.random_gravity = index % 3 == 0;
-  options.foreign_mount_probability = foreign_mount_probability;
-  Case c;
-  c.robot = geardyn_test::randomRobot(rng, options);
-  c.q = geardyn_test::randomVector(rng, options.dof, 3.0);
-  c.dq = geardyn_test::randomVector(rng, options.dof, 2.0);
-  c.ddq = geardyn_test::randomVector(rng, options.dof, 5.0);
-  return c;
+RandomCase randomCase(int index, double foreign_mount_probability = 0.3) {
+  geardyn_test::CaseOptions options;
+  options.seed = 7000 + index;
+  options.robot.dof = 1 + index % 12;
+  options.robot.tree = index % 2 == 1;
+  options.robot.random_gravity = index % 3 == 0;
+  options.robot.foreign_mount_probability = foreign_mount_probability;
+  return geardyn_test::randomCase(options);
 }
 
 using geardyn_test::relativeError;
@@ -76,7 +69,7 @@ const RefMode kModes[] = {RefMode::Complete, RefMode::Approximate, RefMode::Rigi
 
 TEST(Regressor, TimesParametersEqualsLagrange) {
   for (int index = 0; index < kRandomModels; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     for (auto bodies : {geardyn_test::RotorBodies::Separate, geardyn_test::RotorBodies::InMountInertial}) {
       const geardyn::Model<double> model = geardyn_test::toModel(c.robot, bodies);
       geardyn::Data<double> data(model);
@@ -96,7 +89,7 @@ TEST(Regressor, TimesParametersEqualsLagrange) {
 // spanning R^{11n}, Y π_k = rnea(model with π_k) for all k determines every column.
 TEST(Regressor, EveryColumnIsDeterminedByModelsSharingTheKinematics) {
   for (int index = 0; index < 24; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     const int p = kP * model.nv();
     std::mt19937 rng(31 + index);
@@ -123,7 +116,7 @@ TEST(Regressor, EveryColumnIsDeterminedByModelsSharingTheKinematics) {
 TEST(Regressor, ZeroBlocksAreExactlyZero) {
   int chains = 0, checked_zeros = 0;
   for (int index = 0; index < kRandomModels; ++index) {
-    const Case c = randomCase(index, index % 4 == 0 ? 0.0 : 0.5);
+    const RandomCase c = randomCase(index, index % 4 == 0 ? 0.0 : 0.5);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const MatrixXd& Y = geardyn::regressor(model, data, c.q, c.dq, c.ddq);
@@ -159,7 +152,7 @@ TEST(Regressor, ZeroBlocksAreExactlyZero) {
 
 TEST(Parameters, RoundTripIsExact) {
   for (int index = 0; index < 40; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     const VectorXd pi = geardyn::parameters(model);
     const geardyn::Model<double> same = geardyn::withParameters(model, pi);
@@ -176,7 +169,7 @@ TEST(Parameters, RoundTripIsExact) {
 }
 
 TEST(Parameters, NamesFollowTheOrderOfEq31) {
-  const Case c = randomCase(2);
+  const RandomCase c = randomCase(2);
   const auto names = geardyn::parameterNames(geardyn_test::toModel(c.robot));
   ASSERT_EQ(names.size(), static_cast<std::size_t>(kP * 3));
   const std::vector<std::string> block2(names.begin() + kP, names.begin() + 2 * kP);
@@ -195,7 +188,7 @@ void expectThrowsWith(const std::function<void()>& call, const std::string& text
 }
 
 TEST(Parameters, NonPhysicalParametersAreRefusedByName) {
-  const Case c = randomCase(5);  // 6 joints
+  const RandomCase c = randomCase(5);  // 6 joints
   geardyn_test::RefRobot robot = c.robot;
   robot.joints[3].has_rotor = false;
   const geardyn::Model<double> model = geardyn_test::toModel(robot);
@@ -230,7 +223,7 @@ TEST(Regressor, SizesAreChecked) {
 // the rank of Y over generic states.
 TEST(BaseParameters, ReproduceTheRegressorAndCountTheRank) {
   for (int index = 0; index < 60; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     for (RotorModel mode : {RotorModel::Complete, RotorModel::Approximate}) {
       geardyn::BaseParameterOptions options;
@@ -328,7 +321,7 @@ TEST(Identification, RecoversTheBaseParametersWithinTheirStandardDeviations) {
   int noisy_estimates = 0;
   double sum_of_squares = 0;
   for (int index = 0; index < 12; ++index) {
-    const Case c = randomCase(index * 5 + 2);
+    const RandomCase c = randomCase(index * 5 + 2);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     const int n = model.nv();
     const auto base = geardyn::baseParameters(model);

@@ -2,6 +2,7 @@
 // (tests/reference/lagrange.hpp), on random chains and trees.
 #include "reference/lagrange.hpp"
 #include "reference/random_robot.hpp"
+#include "support/random_case.hpp"
 #include "support/from_reference.hpp"
 #include "support/relative_error.hpp"
 
@@ -21,34 +22,21 @@ constexpr double kRelativeTolerance = 1e-9;
 
 using geardyn_test::relativeError;
 
-geardyn_test::RandomRobotOptions optionsFor(int index, std::mt19937& rng) {
-  geardyn_test::RandomRobotOptions options;
-  options.dof = 1 + static_cast<int>(rng() % 12);
-  options.tree = index % 2 == 1;
-  options.random_gravity = index % 3 == 0;
-  return options;
-}
+using geardyn_test::RandomCase;
 
-struct Case {
-  RefRobot robot;
-  Eigen::VectorXd q, dq, ddq;
-};
-
-Case randomCase(int index) {
-  std::mt19937 rng(1000 + index);
-  Case c;
-  c.robot = geardyn_test::randomRobot(rng, optionsFor(index, rng));
-  const int n = static_cast<int>(c.robot.joints.size());
-  c.q = geardyn_test::randomVector(rng, n, 3.0);
-  c.dq = geardyn_test::randomVector(rng, n, 2.0);
-  c.ddq = geardyn_test::randomVector(rng, n, 5.0);
-  return c;
+RandomCase randomCase(int index) {
+  geardyn_test::CaseOptions options;
+  options.seed = 1000 + index;
+  options.robot.dof = 0;
+  options.robot.tree = index % 2 == 1;
+  options.robot.random_gravity = index % 3 == 0;
+  return geardyn_test::randomCase(options);
 }
 
 void expectMatchesReference(geardyn_test::RotorBodies bodies, RefMode mode) {
   int rotors_off_parent = 0, prismatic = 0, trees = 0, coupled = 0;
   for (int index = 0; index < kRandomModels; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot, bodies);
     geardyn::Data<double> data(model);
     const Eigen::VectorXd expected = geardyn_test::inverseDynamics(c.robot, c.q, c.dq, c.ddq, mode);
@@ -91,7 +79,7 @@ TEST(RneaReference, RotorRigidBodyAlreadyInMountInertial) {
 
 TEST(RneaReference, GravityAloneEqualsReferenceGravityVector) {
   for (int index = 0; index < 20; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv());
@@ -105,7 +93,7 @@ TEST(RneaReference, ExternalWrenchesEnterByVirtualWork) {
   // for each q̇ = e_j, with v_k, ω_k of the origin of frame k taken from central
   // differences of the reference model's link poses.
   for (int index = 0; index < 20; ++index) {
-    const Case c = randomCase(index);
+    const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     const int n = model.nv();

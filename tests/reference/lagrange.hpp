@@ -28,7 +28,31 @@ enum class RefMode {
   Rigid,
 };
 
+// Floating base (RefRobot::floating_base, conventions in robot_description.hpp): every
+// function below takes q with nq = configurationSize(robot) entries and qd, qdd (v, a)
+// with nv = velocitySize(robot), and returns nv x nv matrices and nv-vectors, tau being
+// the generalised force dual to v (tau[0..6): force and moment about the trunk origin on
+// the trunk, in the trunk frame). They are computed in local exponential coordinates
+// phi, q(phi) = integrate(q, phi), at phi = 0, where dphi/dt = v and d2phi/dt2 = a:
+// B = B_phi(0), g = dU/dphi, and C = C_phi + 1/2 B Lambda converts the Christoffel
+// matrix C_phi of eq (17) in phi to the body-twist convention of geardyn and Pinocchio
+// (dB/dt - 2C skew-symmetric); lagrange_oracle.hpp derives it. For a fixed base
+// (floating_base false) they are the original functions, unchanged.
+
+// int configurationSize(const RefRobot&) and int velocitySize(const RefRobot&), nq and nv
+// (n and n, or n + 6 and n + 5 for a floating base), are in robot_description.hpp, with
+// configurationIndex and velocityIndex, the index of joint i's entry in q and in v.
+
+// q (+) delta, Pinocchio's integrate: for a floating base the trunk pose times the SE(3)
+// exponential of delta[0..6) in body coordinates, R' = R Exp(delta_ang),
+// p' = p + R V(delta_ang) delta_lin (V the left Jacobian of SO(3)), the quaternion
+// q' = +-q * quat(Exp(delta_ang)) (unit to rounding, not renormalised; the sign, as
+// Pinocchio's, makes q' . q >= 0); every other coordinate adds. Fixed base: q + delta.
+Eigen::VectorXd integrate(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& delta);
+
 // World pose of every link: T[0] is the base (identity), T[i] = T[lambda(i)] * A_i(q_i).
+// Floating base: T[1] from q[0..7); the quaternion must be unit within 1e-9, else
+// std::invalid_argument (nothing is normalised).
 std::vector<Eigen::Matrix4d> linkTransforms(const RefRobot& robot, const Eigen::VectorXd& q);
 
 // Inertia matrix B(q), eq (14), summed over links and rotors from their Jacobians.
@@ -39,9 +63,12 @@ double potentialEnergy(const RefRobot& robot, const Eigen::VectorXd& q);
 Eigen::VectorXd gravityVector(const RefRobot& robot, const Eigen::VectorXd& q);
 
 // dB/dq_k for k = 0..n-1, exact to rounding (forward-mode automatic differentiation).
+// Floating base: dB_phi/dphi_k at phi = 0, k = 0..nv-1, in the local coordinates.
 std::vector<Eigen::MatrixXd> massMatrixPartials(const RefRobot& robot, const Eigen::VectorXd& q, RefMode mode);
 
 // C(q, qd) from the Christoffel symbols of the first kind (eq 17), and C(q, qd) qd.
+// Floating base: C = C_phi + 1/2 B Lambda, Lambda zero but for its top-left 6x6 block
+// ad_v = [[w x, v_lin x], [0, w x]] (w = qd[3..6), v_lin = qd[0..3)); C qd = C_phi qd.
 Eigen::MatrixXd coriolisMatrix(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                RefMode mode);
 Eigen::VectorXd coriolisVector(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -56,5 +83,19 @@ Eigen::VectorXd inverseDynamics(const RefRobot& robot, const Eigen::VectorXd& q,
 double kineticEnergy(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, RefMode mode);
 double kineticEnergyFromBodyVelocities(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                        RefMode mode);
+
+// Momentum of the system, [linear; angular] in the world (base) frame, the angular one
+// about the world origin: sum over links and rotors of m dc/dt and of c x m dc/dt + I omega,
+// from velocities obtained by differentiating the poses along q (+) t qd (not from B). In
+// Complete mode a rotor's omega includes its spin, omega_M + k_r,i qd_i z_m,i; in
+// Approximate and Rigid modes the rotor is locked to its mount (Approximate's reflected
+// inertia 1/2 k_r^2 I_m qd_i^2 is joint-space only and carries no momentum). A rotor
+// mounted on link 0 is part of the world and is left out: its spin energy
+// 1/2 k_r^2 I_m qd_i^2 is joint-space only too, its spin momentum is exchanged with the
+// world. So, for a floating base, this is the momentum that free flight (tau = 0, no
+// gravity) conserves in every mode, and R^T linear, R^T (angular - p x linear) are the
+// free-flyer rows of B qd (R, p the trunk's pose).
+Eigen::Matrix<double, 6, 1> momentum(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                     RefMode mode);
 
 }  // namespace geardyn_test

@@ -28,6 +28,13 @@ struct RandomRobotOptions {
                                          // ancestor, the driven link, a descendant,
                                          // another branch) instead of the parent
   bool random_gravity = false;           // |g_0| = 9.81 in a random direction
+  // Floating base (robot_description.hpp): joint 1 a free-flyer moving the trunk (link 1,
+  // mass 1..20 kg), joints 2..dof a chain or (tree) a tree below it (parent uniform in
+  // 1..i-1), revolute or prismatic; rotors on the parent, on the trunk or (foreign) on a
+  // random link 0..n (0 the world). Drawn by a separate routine: with floating_base false
+  // the robots, seed for seed, are those the generator always drew.
+  bool floating_base = false;
+  double trunk_mount_probability = 0.3;  // floating: rotor of joint i >= 2 on the trunk
 };
 
 namespace detail {
@@ -91,6 +98,52 @@ inline Eigen::Vector3d randomOffset(std::mt19937& rng, double min_length, double
   return uniform(rng, min_length, max_length) * randomUnitVector(rng);
 }
 
+// Uniformly distributed unit quaternion, (x, y, z, w).
+inline Eigen::Vector4d randomUnitQuaternion(std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  Eigen::Vector4d quaternion;
+  do {
+    quaternion = Eigen::Vector4d(normal(rng), normal(rng), normal(rng), normal(rng));
+  } while (quaternion.norm() < 1e-3);
+  return quaternion.normalized();
+}
+
+// Link i's geometry and inertia: the same draws, in the same order, as randomRobot's.
+inline void randomJointAndLink(std::mt19937& rng, RefJoint& joint) {
+  joint.R0 = chance(rng, 0.8) ? randomRotation(rng) : Eigen::Matrix3d::Identity();
+  joint.p0 = chance(rng, 0.9) ? randomOffset(rng, 0.05, 1.0) : Eigen::Vector3d::Zero();
+  const double axis_kind = uniform(rng, 0.0, 1.0);
+  joint.axis = axis_kind < 0.4   ? Eigen::Vector3d::UnitZ()
+               : axis_kind < 0.6 ? randomCoordinateAxis(rng)
+                                 : randomUnitVector(rng);
+  joint.link_mass = uniform(rng, 0.1, 10.0);
+  joint.link_com = randomOffset(rng, 0.0, 0.5);
+  joint.link_inertia = randomInertia(rng, joint.link_mass);
+}
+
+// Rotor of joint i on `mount_choice` (-1: the parent): the same draws, in the same order,
+// as randomRobot's after its choice of mount.
+inline void randomRotor(std::mt19937& rng, RefJoint& joint, int i, int mount_choice) {
+  joint.has_rotor = true;
+  joint.gear_ratio = (chance(rng, 0.3) ? -1.0 : 1.0) * logUniform(rng, 1.0, 200.0);
+  joint.rotor_mass = uniform(rng, 0.1, 2.0);
+  joint.rotor_transverse = logUniform(rng, 1e-5, 1e-3);
+  joint.rotor_axial = joint.rotor_transverse * uniform(rng, 0.2, 2.0);
+  joint.rotor_mount = mount_choice;
+  const int mount = rotorMountLink(joint);
+  joint.rotor_center = randomOffset(rng, 0.05, 0.5);
+  const bool axis_fixed_in_mount = mount == joint.parent || mount == i;
+  const Eigen::Vector3d joint_axis_in_mount = mount == i ? joint.axis : Eigen::Vector3d(joint.R0 * joint.axis);
+  const double rotor_kind = uniform(rng, 0.0, 1.0);
+  if (axis_fixed_in_mount && rotor_kind < 1.0 / 3.0) {
+    joint.rotor_axis = (chance(rng, 0.5) ? 1.0 : -1.0) * joint_axis_in_mount;
+  } else if (axis_fixed_in_mount && rotor_kind < 2.0 / 3.0) {
+    joint.rotor_axis = randomPerpendicular(rng, joint_axis_in_mount);
+  } else {
+    joint.rotor_axis = chance(rng, 0.3) ? randomCoordinateAxis(rng) : randomUnitVector(rng);
+  }
+}
+
 }  // namespace detail
 
 // Vector of n entries uniform in [-scale, scale].
@@ -100,9 +153,58 @@ inline Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
   return v;
 }
 
+namespace detail {
+
+// randomRobot with opt.floating_base.
+inline RefRobot randomFloatingRobot(std::mt19937& rng, const RandomRobotOptions& opt) {
+  const int n = opt.dof;
+  RefRobot robot;
+  robot.floating_base = true;
+  if (opt.random_gravity) robot.gravity = 9.81 * randomUnitVector(rng);
+  robot.joints.resize(static_cast<std::size_t>(n));
+  RefJoint& trunk = robot.joints[0];  // the free-flyer: only link 1's inertia matters
+  trunk.link_mass = uniform(rng, 1.0, 20.0);
+  trunk.link_com = randomOffset(rng, 0.0, 0.3);
+  trunk.link_inertia = randomInertia(rng, trunk.link_mass);
+  for (int i = 2; i <= n; ++i) {
+    RefJoint& joint = robot.joints[static_cast<std::size_t>(i - 1)];
+    joint.prismatic = chance(rng, opt.prismatic_probability);
+    joint.parent = opt.tree ? std::uniform_int_distribution<int>(1, i - 1)(rng) : i - 1;
+    randomJointAndLink(rng, joint);
+  }
+  if (!opt.rotors) return robot;
+  for (int i = 2; i <= n; ++i) {
+    RefJoint& joint = robot.joints[static_cast<std::size_t>(i - 1)];
+    if (chance(rng, opt.rotorless_probability)) continue;
+    const double mount_kind = uniform(rng, 0.0, 1.0);
+    const int mount = mount_kind < opt.trunk_mount_probability ? 1
+                      : mount_kind < opt.trunk_mount_probability + opt.foreign_mount_probability
+                          ? std::uniform_int_distribution<int>(0, n)(rng)
+                          : -1;
+    randomRotor(rng, joint, i, mount);
+  }
+  return robot;
+}
+
+}  // namespace detail
+
+// A random configuration: for a fixed base randomVector(rng, n, scale) (the same draws);
+// for a floating one the trunk position uniform in [-scale, scale]^3, a uniformly
+// distributed unit quaternion, then the joints uniform in [-scale, scale].
+inline Eigen::VectorXd randomConfiguration(std::mt19937& rng, const RefRobot& robot, double scale) {
+  const int n = static_cast<int>(robot.joints.size());
+  if (!robot.floating_base) return randomVector(rng, n, scale);
+  Eigen::VectorXd q(configurationSize(robot));
+  q.head<3>() = randomVector(rng, 3, scale);
+  q.segment<4>(3) = detail::randomUnitQuaternion(rng);
+  q.tail(n - 1) = randomVector(rng, n - 1, scale);
+  return q;
+}
+
 inline RefRobot randomRobot(std::mt19937& rng, const RandomRobotOptions& opt) {
   using namespace detail;
   if (opt.dof < 1 || opt.dof > 12) throw std::invalid_argument("randomRobot: dof must be in 1..12");
+  if (opt.floating_base) return randomFloatingRobot(rng, opt);
   const int n = opt.dof;
   RefRobot robot;
   if (opt.random_gravity) robot.gravity = 9.81 * randomUnitVector(rng);

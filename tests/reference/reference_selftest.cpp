@@ -576,5 +576,522 @@ TEST(ReferenceInput, RejectsInvalidRobotsAndSizes) {
   EXPECT_THROW(randomRobot(rng, options), std::invalid_argument);
 }
 
+// ---------------------------------------------------------------------------
+// Floating base (robot_description.hpp): joint 1 a free-flyer, v the trunk's body twist.
+
+Eigen::Matrix3d skewMatrix(const Eigen::Vector3d& w) {
+  Eigen::Matrix3d W;
+  W << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
+  return W;
+}
+
+// ad_v of the twist v = [linear; angular] (its first six entries): [[w x, v_lin x], [0, w x]].
+Eigen::Matrix<double, 6, 6> twistCross(const Eigen::VectorXd& v) {
+  Eigen::Matrix<double, 6, 6> ad = Eigen::Matrix<double, 6, 6>::Zero();
+  ad.topLeftCorner<3, 3>() = skewMatrix(v.segment<3>(3));
+  ad.topRightCorner<3, 3>() = skewMatrix(v.segment<3>(0));
+  ad.bottomRightCorner<3, 3>() = skewMatrix(v.segment<3>(3));
+  return ad;
+}
+
+// The trunk's rotation from q[3..7) by Eigen, not by the oracle's formula.
+Eigen::Matrix3d trunkRotation(const Eigen::VectorXd& q) {
+  return Eigen::Quaterniond(q(6), q(3), q(4), q(5)).toRotationMatrix();
+}
+
+RandomRobotOptions floatingOptionsFor(int seed) {
+  RandomRobotOptions opt;
+  opt.floating_base = true;
+  opt.dof = 3 + seed % 6;  // 3..8 links, the trunk included
+  opt.tree = seed % 2 == 1;
+  opt.prismatic_probability = seed % 3 == 0 ? 0.0 : 0.3;
+  opt.random_gravity = seed % 4 != 1;
+  return opt;
+}
+
+constexpr int kFloatingRobots = 20;
+
+template <class Check>
+void forFloatingRobots(Check check) {
+  for (int seed = 0; seed < kFloatingRobots; ++seed) {
+    SCOPED_TRACE("floating seed " + std::to_string(seed));
+    std::mt19937 rng(static_cast<unsigned>(1000 + seed));
+    const RefRobot robot = randomRobot(rng, floatingOptionsFor(seed));
+    check(robot, rng);
+  }
+}
+
+// One free rigid body (n = 1): B = [[m I, -m [c]], [m [c], I_c - m [c]^2]] in the body frame,
+// tau = B a + v x* (B v) + g, and Pinocchio's single-body C = 1/2 (B ad_v - ad_v^T B) + 1/2 H,
+// H u = u x* (B v) = -ad_u^T B v, with c the centre of mass in the body frame.
+TEST(ReferenceFloating, FreeBodyClosedForm) {
+  RefRobot robot;
+  robot.floating_base = true;
+  robot.gravity = Eigen::Vector3d(0.3, -1.2, -9.7);
+  RefJoint trunk;
+  trunk.link_mass = 7.0;
+  trunk.link_com = Eigen::Vector3d(0.1, -0.2, 0.15);
+  trunk.link_inertia = inertia(0.3, 0.4, 0.5, 0.02, -0.03, 0.01);
+  robot.joints = {trunk};
+  ASSERT_EQ(configurationSize(robot), 7);
+  ASSERT_EQ(velocitySize(robot), 6);
+  const double m = trunk.link_mass;
+  const Eigen::Vector3d c = trunk.link_com;
+  Eigen::VectorXd q(7);
+  q << 0.4, -1.1, 2.0, Eigen::Vector4d(0.3, -0.5, 0.6, 0.2).normalized();
+  Eigen::VectorXd v(6), a(6);
+  v << 0.7, -0.4, 1.3, -1.5, 0.8, 2.1;
+  a << -0.6, 1.9, 0.2, 0.9, -2.4, 0.5;
+  const Eigen::Matrix3d R = trunkRotation(q);
+  const Eigen::Vector3d p = q.head<3>();
+
+  Eigen::MatrixXd B(6, 6);
+  B << m * Eigen::Matrix3d::Identity(), -m * skewMatrix(c), m * skewMatrix(c),
+      trunk.link_inertia - m * skewMatrix(c) * skewMatrix(c);
+  Eigen::VectorXd g(6);
+  g << -m * R.transpose() * robot.gravity, -m * c.cross(R.transpose() * robot.gravity);
+  const Eigen::VectorXd h = B * v;
+  const Eigen::Matrix<double, 6, 6> ad = twistCross(v);
+  Eigen::MatrixXd H(6, 6);
+  for (int k = 0; k < 6; ++k) H.col(k) = -twistCross(Eigen::VectorXd::Unit(6, k)).transpose() * h;
+  const Eigen::MatrixXd C = 0.5 * (B * ad - ad.transpose() * B) + 0.5 * H;
+  const Eigen::VectorXd tau = B * a - ad.transpose() * h + g;
+
+  for (RefMode mode : kAllModes) {
+    SCOPED_TRACE(modeName(mode));
+    EXPECT_TRUE(near(massMatrix(robot, q, mode), B, 1e-14));
+    EXPECT_TRUE(near(coriolisMatrix(robot, q, v, mode), C, 1e-13));
+    EXPECT_TRUE(near(inverseDynamics(robot, q, v, a, mode), tau, 1e-13));
+    EXPECT_NEAR(kineticEnergy(robot, q, v, mode), 0.5 * v.dot(h), 1e-13);
+    EXPECT_NEAR(kineticEnergyFromBodyVelocities(robot, q, v, mode), 0.5 * v.dot(h), 1e-13);
+    const Eigen::Vector3d centre_velocity = v.head<3>() + v.tail<3>().cross(c);  // body frame
+    const Eigen::Vector3d linear = R * (m * centre_velocity);
+    const Eigen::Vector3d angular =
+        p.cross(linear) + R * (m * c.cross(centre_velocity) + trunk.link_inertia * v.tail<3>());
+    Eigen::VectorXd expected_momentum(6);
+    expected_momentum << linear, angular;
+    EXPECT_TRUE(near(momentum(robot, q, v, mode), expected_momentum, 1e-13));
+  }
+  EXPECT_TRUE(near(gravityVector(robot, q), g, 1e-14));
+  EXPECT_NEAR(potentialEnergy(robot, q), -m * robot.gravity.dot(p + R * c), 1e-12);
+  const auto T = linkTransforms(robot, q);
+  EXPECT_TRUE(near(T[1].topLeftCorner<3, 3>(), R, 1e-15));
+  EXPECT_TRUE(near(T[1].topRightCorner<3, 1>(), p, 1e-15));
+}
+
+// The local chart: integrate() against the poses of the oracle's chart
+// (detail::localLinkTransformsAt, through detail::exponentialSE3), against Eigen's
+// angle-axis rotation, and V against a quadrature of int_0^1 Exp(s w) ds; Pinocchio's
+// quaternion sign; and the claim that along q(t) = q0 (+) (t v + t^2/2 a) the trunk's body
+// twist is v at t = 0 and its rate a (second-order AD in time), and by differences.
+TEST(ReferenceFloating, IntegrateAndLocalCoordinates) {
+  forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int n = static_cast<int>(robot.joints.size()), nv = velocitySize(robot);
+    const Eigen::VectorXd q0 = randomConfiguration(rng, robot, 2.0);
+    for (double scale : {1.5, 1e-4}) {
+      const Eigen::VectorXd delta = randomVector(rng, nv, scale);
+      const Eigen::VectorXd q1 = integrate(robot, q0, delta);
+      ASSERT_EQ(q1.size(), configurationSize(robot));
+      EXPECT_NEAR(q1.segment<4>(3).norm(), 1.0, 1e-14);
+      const Eigen::Vector3d w = delta.segment<3>(3);
+      const Eigen::Matrix3d step = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+      EXPECT_TRUE(near(trunkRotation(q1), trunkRotation(q0) * step, 1e-14));
+      // V(w) rho = int_0^1 Exp(s w) rho ds, Simpson's rule on 400 intervals.
+      Eigen::Vector3d integral = Eigen::Vector3d::Zero();
+      const int intervals = 400;
+      for (int k = 0; k <= intervals; ++k) {
+        const double s = static_cast<double>(k) / intervals;
+        const double weight = k == 0 || k == intervals ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
+        integral += weight * (Eigen::AngleAxisd(s * w.norm(), w.normalized()) * delta.head<3>());
+      }
+      integral /= 3.0 * intervals;
+      EXPECT_TRUE(near(q1.head<3>(), q0.head<3>() + trunkRotation(q0) * integral, 1e-11));
+      EXPECT_TRUE(near(q1.tail(n - 1), q0.tail(n - 1) + delta.tail(n - 1), 1e-15));
+      const auto T_integrated = linkTransforms(robot, q1);
+      const auto T_local = detail::localLinkTransformsAt(robot, q0, delta);
+      for (int i = 0; i <= n; ++i) EXPECT_TRUE(near(T_integrated[i], T_local[i], 1e-13)) << "link " << i;
+    }
+    EXPECT_TRUE(integrate(robot, q0, Eigen::VectorXd::Zero(nv)) == q0);
+    // A turn by more than pi: the quaternion keeps a non-negative dot product with q0's.
+    Eigen::VectorXd turn = Eigen::VectorXd::Zero(nv);
+    turn.segment<3>(3) = 4.0 * detail::randomUnitVector(rng);
+    const Eigen::VectorXd turned = integrate(robot, q0, turn);
+    EXPECT_GE(turned.segment<4>(3).dot(q0.segment<4>(3)), 0.0);
+    EXPECT_TRUE(near(trunkRotation(turned),
+                     trunkRotation(q0) * Eigen::AngleAxisd(4.0, turn.segment<3>(3) / 4.0).toRotationMatrix(), 1e-14));
+
+    const Eigen::VectorXd v = randomVector(rng, nv, 2.0), a = randomVector(rng, nv, 4.0);
+    const Eigen::Matrix<detail::TimeScalar, 6, 1> trunk_twist =
+        detail::bodyMotionsAlongCurve(robot, q0, v, a, RefMode::Complete).trunk_twist;
+    Eigen::VectorXd twist(6), twist_rate(6);
+    for (int k = 0; k < 6; ++k) {
+      twist(k) = trunk_twist(k).value();
+      twist_rate(k) = trunk_twist(k).derivatives()(0);
+    }
+    EXPECT_TRUE(near(twist, v.head<6>(), 1e-14));
+    EXPECT_TRUE(near(twist_rate, a.head<6>(), 1e-13));
+    // The same by differences of integrate(): R^T dp/dt and vee(R^T dR/dt) at t = 0.
+    const double step = 1e-6;
+    const Eigen::VectorXd forward = integrate(robot, q0, step * v), backward = integrate(robot, q0, -step * v);
+    const Eigen::Matrix3d R0 = trunkRotation(q0);
+    EXPECT_TRUE(near(R0.transpose() * (forward.head<3>() - backward.head<3>()) / (2 * step), v.head<3>(), 1e-8));
+    const Eigen::Matrix3d W = R0.transpose() * (trunkRotation(forward) - trunkRotation(backward)) / (2 * step);
+    EXPECT_TRUE(near(Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0)), v.segment<3>(3), 1e-8));
+  });
+}
+
+TEST(ReferenceFloating, MassMatrixSymmetricPositiveDefiniteEqualsBodyKineticEnergy) {
+  forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      const Eigen::MatrixXd B = massMatrix(robot, q, mode);
+      ASSERT_EQ(B.rows(), nv);
+      EXPECT_TRUE(B == B.transpose());
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(B);
+      const double smallest = eigen.eigenvalues().minCoeff(), largest = eigen.eigenvalues().maxCoeff();
+      EXPECT_GT(smallest, 0.0);
+      EXPECT_LT(largest / smallest, 1e9) << "badly conditioned random floating robot";
+      const double quadratic = 0.5 * v.dot(B * v);
+      EXPECT_NEAR(kineticEnergy(robot, q, v, mode), quadratic, 1e-13 * std::max(1.0, quadratic));
+      EXPECT_NEAR(kineticEnergyFromBodyVelocities(robot, q, v, mode), quadratic, 1e-12 * std::max(1.0, quadratic));
+    }
+  });
+}
+
+// B and g from the free-flyer's geometric Jacobian columns (detail::pointJacobian: the body
+// twist's definition, [R_1, -[c - p_1] R_1; 0, R_1], no exponential, no differentiation)
+// against the oracle's local route.
+TEST(ReferenceFloating, MassMatrixAndGravityMatchGeometricJacobians) {
+  forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0);
+    EXPECT_TRUE(near(gravityVector(robot, q), detail::geometricGravityVectorAt(robot, q), 1e-12));
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      EXPECT_TRUE(near(massMatrix(robot, q, mode), detail::geometricMassMatrixAt(robot, q, mode), 1e-12));
+    }
+  });
+}
+
+// B_phi(phi) from the chart's Jacobians (chain rule through the exponential's closed form)
+// against Jacobians from automatic differentiation of the poses, away from phi = 0 (both
+// branches of the exponential's coefficients) and at 0.
+TEST(ReferenceFloating, ChartJacobiansMatchDifferentiatedPoses) {
+  forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0);
+    for (double scale : {1.5, 0.1, 1e-3, 0.0}) {
+      SCOPED_TRACE("phi scale " + std::to_string(scale));
+      const Eigen::VectorXd phi = randomVector(rng, nv, scale);
+      for (RefMode mode : kAllModes) {
+        SCOPED_TRACE(modeName(mode));
+        EXPECT_TRUE(near(detail::localMassMatrixAt(robot, q, phi, mode),
+                         detail::localMassMatrixFromPoseDerivativesAt(robot, q, phi, mode), 1e-12));
+      }
+    }
+  });
+}
+
+// The AD of massMatrixPartials against central differences of B_phi in the chart at q0.
+TEST(ReferenceFloating, MassMatrixPartialsMatchDifferencesInLocalCoordinates) {
+  forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0);
+    const RefMode mode = kAllModes[rng() % 3];
+    SCOPED_TRACE(modeName(mode));
+    const std::vector<Eigen::MatrixXd> dB = massMatrixPartials(robot, q, mode);
+    ASSERT_EQ(static_cast<int>(dB.size()), nv);
+    const double step = 1e-5;
+    for (int k = 0; k < nv; ++k) {
+      const Eigen::VectorXd e = step * Eigen::VectorXd::Unit(nv, k);
+      const Eigen::MatrixXd difference =
+          (detail::localMassMatrixAt(robot, q, e, mode) - detail::localMassMatrixAt(robot, q, -e, mode)) /
+          (2 * step);
+      EXPECT_TRUE(near(dB[static_cast<std::size_t>(k)], difference, 1e-7)) << "phi_" << k;
+    }
+  });
+}
+
+// dB/dt - 2C skew-symmetric with dB/dt = d/dt B(q0 (+) t v) by central differences, for
+// C = C_phi + 1/2 B Lambda; C v = C_phi v; and the other sign, C_phi - 1/2 B Lambda, fails.
+TEST(ReferenceFloating, MassMatrixRateMinusTwiceCoriolisIsSkewSymmetric) {
+  forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
+    const double step = 1e-5;
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      const Eigen::MatrixXd rate = (massMatrix(robot, integrate(robot, q, step * v), mode) -
+                                    massMatrix(robot, integrate(robot, q, -step * v), mode)) /
+                                   (2 * step);
+      const Eigen::MatrixXd B = massMatrix(robot, q, mode), C = coriolisMatrix(robot, q, v, mode);
+      const double scale = std::max(1.0, rate.cwiseAbs().maxCoeff() + 2 * C.cwiseAbs().maxCoeff());
+      const Eigen::MatrixXd N = rate - 2 * C;
+      EXPECT_TRUE(near(N + N.transpose(), Eigen::MatrixXd::Zero(nv, nv), 1e-8 * scale));
+      // C_phi, the Christoffel matrix in phi.
+      const std::vector<Eigen::MatrixXd> dB = massMatrixPartials(robot, q, mode);
+      Eigen::MatrixXd C_phi = Eigen::MatrixXd::Zero(nv, nv);
+      for (int i = 0; i < nv; ++i)
+        for (int j = 0; j < nv; ++j)
+          for (int k = 0; k < nv; ++k)
+            C_phi(i, j) += 0.5 * (dB[k](i, j) + dB[j](i, k) - dB[i](j, k)) * v(k);
+      Eigen::MatrixXd Lambda = Eigen::MatrixXd::Zero(nv, nv);
+      Lambda.topLeftCorner<6, 6>() = twistCross(v);
+      EXPECT_TRUE(near(C, C_phi + 0.5 * B * Lambda, 1e-13));
+      EXPECT_TRUE(near(C * v, C_phi * v, 1e-12));
+      const Eigen::MatrixXd N_wrong = rate - 2 * (C_phi - 0.5 * B * Lambda);
+      EXPECT_GT((N_wrong + N_wrong.transpose()).cwiseAbs().maxCoeff(), 1e-3 * scale);
+      // In phi itself the classical identity holds: dB_phi/dt - 2 C_phi skew.
+      Eigen::MatrixXd rate_phi = Eigen::MatrixXd::Zero(nv, nv);
+      for (int k = 0; k < nv; ++k) rate_phi += dB[static_cast<std::size_t>(k)] * v(k);
+      const Eigen::MatrixXd N_phi = rate_phi - 2 * C_phi;
+      EXPECT_TRUE(near(N_phi + N_phi.transpose(), Eigen::MatrixXd::Zero(nv, nv), 1e-12 * scale));
+    }
+  });
+}
+
+Eigen::Vector3d valueOf(const Eigen::Matrix<detail::TimeScalar, 3, 1>& x) {
+  return x.unaryExpr([](const detail::TimeScalar& y) { return y.value(); });
+}
+Eigen::Vector3d rateOf(const Eigen::Matrix<detail::TimeScalar, 3, 1>& x) {
+  return x.unaryExpr([](const detail::TimeScalar& y) { return y.derivatives()(0); });
+}
+
+// A second route to tau: the principle of virtual power with each body's momentum rates,
+//   tau_k = sum_b (m_b c_b'' - m_b g_0) . dc_b/dv_k + d/dt(I_b omega_b) . domega_b/dv_k
+//           (+ I_m k_r d(k_r qd_i)/dt for k = i in Approximate mode),
+// the rates by AD in time along q0 (+) (t v + t^2/2 a), the virtual velocities by AD along
+// q0 (+) t e_k. Then the free-flyer rows' meaning: the total linear momentum's rate is
+// R tau_lin + m g_0, the angular momentum's about the world origin is
+// R tau_ang + p x R tau_lin + sum_b c_b x m_b g_0, and momentum() is the momentum at t = 0:
+// sums over the moving bodies, a rotor on link 0 (the world) being the world's.
+TEST(ReferenceFloating, InverseDynamicsEqualsVirtualPowerOfMomentumRates) {
+  forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0),
+                          a = randomVector(rng, nv, 4.0);
+    const Eigen::Matrix3d R = trunkRotation(q);
+    const Eigen::Vector3d p = q.head<3>(), g0 = robot.gravity;
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      const auto motion = detail::bodyMotionsAlongCurve(robot, q, v, a, mode).bodies;
+      std::vector<std::vector<detail::BodyMotion<double>>> virtual_motion;
+      for (int k = 0; k < nv; ++k) {
+        virtual_motion.push_back(detail::bodyMotionsAt(robot, q, Eigen::VectorXd::Unit(nv, k), mode));
+      }
+      Eigen::VectorXd tau = Eigen::VectorXd::Zero(nv);
+      Eigen::Vector3d linear = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();
+      Eigen::Vector3d linear_rate = Eigen::Vector3d::Zero(), angular_rate = Eigen::Vector3d::Zero();
+      Eigen::Vector3d gravity_moment = Eigen::Vector3d::Zero();
+      double total_mass = 0.0;
+      for (std::size_t b = 0; b < motion.size(); ++b) {
+        const auto& body = motion[b];
+        const Eigen::Vector3d c = valueOf(body.center), c_dot = valueOf(body.velocity), c_ddot = rateOf(body.velocity);
+        const Eigen::Matrix<detail::TimeScalar, 3, 1> spin_momentum = body.inertia * body.angular_velocity;
+        const Eigen::Vector3d force = body.mass * (c_ddot - g0);
+        const Eigen::Vector3d moment = rateOf(spin_momentum);  // d/dt (I omega), about the centre
+        for (int k = 0; k < nv; ++k) {
+          const auto& virtual_body = virtual_motion[static_cast<std::size_t>(k)][b];
+          tau(k) += force.dot(virtual_body.velocity) + moment.dot(virtual_body.angular_velocity);
+          if (body.spin_joint >= 0 && mode == RefMode::Approximate) {
+            tau(k) += body.axial_inertia * body.spin_rate.derivatives()(0) * virtual_body.spin_rate;
+          }
+        }
+        if (body.link == 0) continue;
+        total_mass += body.mass;
+        linear += body.mass * c_dot;
+        angular += c.cross(body.mass * c_dot) + valueOf(spin_momentum);
+        linear_rate += body.mass * c_ddot;
+        angular_rate += c.cross(body.mass * c_ddot) + moment;  // d/dt(c x m c') = c x m c''
+        gravity_moment += c.cross(body.mass * g0);
+      }
+      const Eigen::VectorXd oracle = inverseDynamics(robot, q, v, a, mode);
+      EXPECT_TRUE(near(tau, oracle, 1e-11));
+      const Eigen::Vector3d force = R * oracle.head<3>(), moment = R * oracle.segment<3>(3);
+      EXPECT_TRUE(near(linear_rate, force + total_mass * g0, 1e-11));
+      EXPECT_TRUE(near(angular_rate, moment + p.cross(force) + gravity_moment, 1e-11));
+      Eigen::VectorXd h(6);
+      h << linear, angular;
+      EXPECT_TRUE(near(momentum(robot, q, v, mode), h, 1e-13));
+    }
+  });
+}
+
+// The free-flyer rows of B v are the momentum in the trunk frame, about the trunk origin.
+TEST(ReferenceFloating, MomentumMatchesMassMatrixRows) {
+  forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
+    const Eigen::Matrix3d R = trunkRotation(q);
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      const Eigen::VectorXd rows = (massMatrix(robot, q, mode) * v).head<6>();
+      const Eigen::Matrix<double, 6, 1> h = momentum(robot, q, v, mode);
+      EXPECT_TRUE(near(h.head<3>(), R * rows.head<3>(), 1e-12));
+      EXPECT_TRUE(near(h.tail<3>(), R * rows.tail<3>() + q.head<3>().cross(h.head<3>()), 1e-12));
+    }
+  });
+}
+
+// Spin momentum: Complete - Rigid is sum over rotors of k_r,i qd_i I_m,i z_m,i (world; a
+// rotor on link 0 is the world's); the locked modes agree. First a trunk with one hip motor
+// on it, the trunk at rest.
+TEST(ReferenceFloating, RotorSpinEntersAngularMomentum) {
+  RefRobot robot;
+  robot.floating_base = true;
+  RefJoint trunk;
+  trunk.link_mass = 12.0;
+  trunk.link_com = Eigen::Vector3d(0.02, 0.0, 0.05);
+  trunk.link_inertia = inertia(0.3, 0.5, 0.4, 0.0, 0.01, 0.0);
+  RefJoint hip = revoluteZ(1, Eigen::Vector3d(0.2, 0.1, -0.1));
+  hip.R0 = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1.0, 2.0, -1.0).normalized()).toRotationMatrix();
+  hip.link_mass = 2.0;
+  hip.link_com = Eigen::Vector3d(0.0, 0.0, -0.2);
+  hip.link_inertia = inertia(0.02, 0.02, 0.005, 0.0, 0.0, 0.0);
+  const Eigen::Vector3d z_m = Eigen::Vector3d(0.2, -0.4, 1.0).normalized();
+  const double k = -35.0, Im = 4e-4;
+  addRotor(hip, 1, Eigen::Vector3d(0.15, 0.1, -0.05), z_m, k, Im, 3e-4, 0.6);
+  robot.joints = {trunk, hip};
+  Eigen::VectorXd q(8);
+  q << 0.1, 0.2, 0.9, Eigen::Vector4d(-0.2, 0.4, 0.1, 0.85).normalized(), 0.7;
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(7);
+  v(6) = 1.3;
+  const Eigen::Vector3d spin = trunkRotation(q) * (k * v(6) * Im * z_m);
+  const Eigen::Matrix<double, 6, 1> complete = momentum(robot, q, v, RefMode::Complete);
+  const Eigen::Matrix<double, 6, 1> rigid = momentum(robot, q, v, RefMode::Rigid);
+  EXPECT_TRUE(near(complete.head<3>(), rigid.head<3>(), 1e-15));
+  EXPECT_TRUE(near(complete.tail<3>() - rigid.tail<3>(), spin, 1e-15));
+  EXPECT_GT(spin.norm(), 1e-2);
+  EXPECT_TRUE(near(momentum(robot, q, v, RefMode::Approximate), rigid, 1e-15));
+
+  forFloatingRobots([](const RefRobot& random, std::mt19937& rng) {
+    const int nv = velocitySize(random);
+    const Eigen::VectorXd q = randomConfiguration(rng, random, 2.0), v = randomVector(rng, nv, 2.0);
+    const auto T = linkTransforms(random, q);
+    Eigen::Vector3d spin = Eigen::Vector3d::Zero();
+    for (int i = 2; i <= static_cast<int>(random.joints.size()); ++i) {
+      const RefJoint& joint = random.joints[static_cast<std::size_t>(i - 1)];
+      if (!joint.has_rotor || rotorMountLink(joint) == 0) continue;
+      const Eigen::Matrix3d R_mount = T[rotorMountLink(joint)].topLeftCorner<3, 3>();
+      spin += joint.gear_ratio * v(velocityIndex(random, i)) * joint.rotor_axial * (R_mount * joint.rotor_axis);
+    }
+    const Eigen::Matrix<double, 6, 1> complete = momentum(random, q, v, RefMode::Complete);
+    const Eigen::Matrix<double, 6, 1> rigid = momentum(random, q, v, RefMode::Rigid);
+    EXPECT_TRUE(near(complete.head<3>(), rigid.head<3>(), 1e-13));
+    EXPECT_TRUE(near(complete.tail<3>() - rigid.tail<3>(), spin, 1e-12));
+    EXPECT_TRUE(near(momentum(random, q, v, RefMode::Approximate), rigid, 1e-15));
+  });
+}
+
+// With the trunk at rest the joint block is the fixed-base model of the same robot with the
+// trunk welded where it is (joint 1 a revolute joint at 0 whose R0, p0 are the trunk's
+// pose): B, C, g, tau of joints 2..n from the original fixed-base functions.
+TEST(ReferenceFloating, JointBlockMatchesWeldedTrunk) {
+  forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int n = static_cast<int>(robot.joints.size()), nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0);
+    Eigen::VectorXd v = randomVector(rng, nv, 2.0), a = randomVector(rng, nv, 4.0);
+    v.head<6>().setZero();
+    a.head<6>().setZero();
+    RefRobot welded = robot;
+    welded.floating_base = false;
+    welded.joints[0].prismatic = false;
+    welded.joints[0].parent = 0;
+    welded.joints[0].axis = Eigen::Vector3d::UnitZ();
+    welded.joints[0].R0 = trunkRotation(q);
+    welded.joints[0].p0 = q.head<3>();
+    Eigen::VectorXd q_w(n), v_w(n), a_w(n);
+    q_w << 0.0, q.tail(n - 1);
+    v_w << 0.0, v.tail(n - 1);
+    a_w << 0.0, a.tail(n - 1);
+    const int m = n - 1;
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      EXPECT_TRUE(near(massMatrix(robot, q, mode).bottomRightCorner(m, m),
+                       massMatrix(welded, q_w, mode).bottomRightCorner(m, m), 1e-12));
+      EXPECT_TRUE(near(coriolisMatrix(robot, q, v, mode).bottomRightCorner(m, m),
+                       coriolisMatrix(welded, q_w, v_w, mode).bottomRightCorner(m, m), 1e-11));
+      EXPECT_TRUE(near(inverseDynamics(robot, q, v, a, mode).tail(m),
+                       inverseDynamics(welded, q_w, v_w, a_w, mode).tail(m), 1e-11));
+      EXPECT_NEAR(kineticEnergy(robot, q, v, mode), kineticEnergy(welded, q_w, v_w, mode),
+                  1e-12 * std::max(1.0, kineticEnergy(welded, q_w, v_w, mode)));
+    }
+    EXPECT_TRUE(near(gravityVector(robot, q).tail(m), gravityVector(welded, q_w).tail(m), 1e-12));
+    EXPECT_NEAR(potentialEnergy(robot, q), potentialEnergy(welded, q_w), 1e-11);
+  });
+}
+
+// A fixed base keeps the original functions; the local-coordinate route they would take with
+// q(phi) = q0 + phi gives the same numbers; integrate adds.
+TEST(ReferenceFloating, FixedBaseLocalRouteMatchesOriginalFunctions) {
+  for (int seed = 0; seed < 24; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(static_cast<unsigned>(seed));
+    const RandomRobotOptions opt = optionsFor(seed);
+    const RefRobot robot = randomRobot(rng, opt);
+    const int n = opt.dof;
+    ASSERT_EQ(configurationSize(robot), n);
+    ASSERT_EQ(velocitySize(robot), n);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 3.0), qd = randomVector(rng, n, 2.0);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    EXPECT_TRUE(integrate(robot, q, qd) == q + qd);
+    EXPECT_TRUE(near(detail::localGravityVectorAt(robot, q, zero), gravityVector(robot, q), 1e-13));
+    const auto T = linkTransforms(robot, q), T_local = detail::localLinkTransformsAt(robot, q, zero);
+    for (int i = 0; i <= n; ++i) EXPECT_TRUE(T[i] == T_local[i]) << "link " << i;
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      EXPECT_TRUE(near(detail::localMassMatrixAt(robot, q, zero, mode), massMatrix(robot, q, mode), 1e-13));
+      EXPECT_TRUE(near(detail::localMassMatrixFromPoseDerivativesAt(robot, q, zero, mode), massMatrix(robot, q, mode),
+                       1e-13));
+      const std::vector<Eigen::MatrixXd> local = detail::localMassMatrixPartialsAt(robot, q, mode);
+      const std::vector<Eigen::MatrixXd> dB = massMatrixPartials(robot, q, mode);
+      for (int k = 0; k < n; ++k) {
+        EXPECT_TRUE(near(local[static_cast<std::size_t>(k)], dB[static_cast<std::size_t>(k)], 1e-12)) << "q_" << k;
+      }
+      double energy = 0.0;
+      for (const auto& body : detail::bodyMotionsAt(robot, q, qd, mode)) {
+        energy += 0.5 * body.mass * body.velocity.squaredNorm() +
+                  0.5 * body.angular_velocity.dot(body.inertia * body.angular_velocity);
+        if (body.spin_joint >= 0 && mode == RefMode::Approximate) {
+          energy += 0.5 * body.axial_inertia * body.spin_rate * body.spin_rate;
+        }
+      }
+      const double reference = kineticEnergyFromBodyVelocities(robot, q, qd, mode);
+      EXPECT_NEAR(energy, reference, 1e-13 * std::max(1.0, reference));
+    }
+  }
+}
+
+TEST(ReferenceFloating, RejectsInvalidInput) {
+  std::mt19937 rng(7);
+  RandomRobotOptions options;
+  options.floating_base = true;
+  options.dof = 4;
+  const RefRobot robot = randomRobot(rng, options);
+  const int nv = velocitySize(robot);
+  Eigen::VectorXd q = randomConfiguration(rng, robot, 1.0);
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(nv);
+  EXPECT_NO_THROW(linkTransforms(robot, q));
+  Eigen::VectorXd scaled = q;
+  scaled.segment<4>(3) *= 1.0 + 1e-8;
+  EXPECT_THROW(linkTransforms(robot, scaled), std::invalid_argument);
+  EXPECT_THROW(massMatrix(robot, scaled, RefMode::Complete), std::invalid_argument);
+  EXPECT_THROW(integrate(robot, scaled, v), std::invalid_argument);
+  scaled.segment<4>(3) = q.segment<4>(3) * (1.0 + 1e-10);
+  EXPECT_NO_THROW(linkTransforms(robot, scaled));
+  EXPECT_THROW(massMatrix(robot, q.head(nv), RefMode::Complete), std::invalid_argument);
+  EXPECT_THROW(coriolisMatrix(robot, q, q, RefMode::Complete), std::invalid_argument);
+  EXPECT_THROW(integrate(robot, q, q), std::invalid_argument);
+  RefRobot rotor_on_free_flyer = robot;
+  addRotor(rotor_on_free_flyer.joints[0], 1, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1.0, 1e-4, 1e-4, 0.1);
+  EXPECT_THROW(gravityVector(rotor_on_free_flyer, q), std::invalid_argument);
+  RefRobot on_world = robot;
+  on_world.joints[1].parent = 0;
+  EXPECT_THROW(potentialEnergy(on_world, q), std::invalid_argument);
+  options.dof = 13;
+  EXPECT_THROW(randomRobot(rng, options), std::invalid_argument);
+}
+
 }  // namespace selftest
 }  // namespace geardyn_test

@@ -13,6 +13,22 @@
 //  - motor i drives joint i through a rigid gear, eq (1): dtheta_m,i/dt = k_r,i dq_i/dt.
 //    Its rotor is a rigid body fixed (apart from its spin) to a mount link, by
 //    default the parent lambda(i) as in the paper, generalised to any link 0..n.
+//
+// Floating base (RefRobot::floating_base): link 0 is still the fixed world, but joint 1
+// is a free-flyer moving link 1 (the trunk) freely relative to it, with Pinocchio's
+// JointModelFreeFlyer conventions:
+//  - configuration q, nq = 7 + (n - 1) entries: q[0..3) the position of link 1's origin
+//    in the world, q[3..7) the unit quaternion (qx, qy, qz, qw) of the rotation R from
+//    link 1's frame to the world, then one coordinate per joint 2..n in joint order;
+//  - velocity v (and acceleration a, generalised force tau), nv = 6 + (n - 1) entries:
+//    v[0..3) = R^T dp/dt the linear velocity of link 1's origin and v[3..6) the angular
+//    velocity of link 1, both in link 1's frame, then the joint rates; a = dv/dt
+//    componentwise (so R^T d2p/dt2 = a[0..3) + v[3..6) x v[0..3)); tau[0..6) is the
+//    force and the moment about link 1's origin acting on link 1, in link 1's frame
+//    (the generalised force dual to v: virtual power tau . v).
+// Joint 1's R0, p0, axis and prismatic fields are ignored, it has no rotor, and every
+// other joint has parent >= 1. Rotors of joints 2..n may be mounted on any link 0..n,
+// the trunk (link 1) included: hip motors in a trunk.
 #pragma once
 
 #include <Eigen/Dense>
@@ -56,9 +72,28 @@ struct RefJoint {
 struct RefRobot {
   // joints[i-1] is joint i, which moves link i.
   std::vector<RefJoint> joints;
-  // Gravity acceleration g_0 in the base frame.
+  // Gravity acceleration g_0 in the base (world) frame.
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
+  // Joint 1 is a free-flyer (see the top of this file).
+  bool floating_base = false;
 };
+
+// Sizes of q (nq) and of v, a, tau (nv): n and n for a fixed base, n + 6 and n + 5 for
+// a floating one (n = joints.size()).
+inline int configurationSize(const RefRobot& robot) {
+  const int n = static_cast<int>(robot.joints.size());
+  return robot.floating_base ? n + 6 : n;
+}
+inline int velocitySize(const RefRobot& robot) {
+  const int n = static_cast<int>(robot.joints.size());
+  return robot.floating_base ? n + 5 : n;
+}
+
+// Index in q, and in v (a, tau, the rows and columns of B and C), of the coordinate of
+// joint i: i - 1 for a fixed base; for a floating one i + 5 and i + 4 (joint i >= 2; the
+// free-flyer joint 1 occupies q[0..7) and v[0..6)).
+inline int configurationIndex(const RefRobot& robot, int i) { return robot.floating_base ? i + 5 : i - 1; }
+inline int velocityIndex(const RefRobot& robot, int i) { return robot.floating_base ? i + 4 : i - 1; }
 
 // The link carrying the rotor of `joint`, with the default (-1) resolved to the parent.
 inline int rotorMountLink(const RefJoint& joint) {

@@ -1,5 +1,7 @@
 // Translates the oracle's neutral robot description (reference/robot_description.hpp)
-// into a geardyn model, through the public builder only.
+// into a geardyn model, through the public builder only. A floating robot's joint 1 is
+// the free-flyer (ModelBuilder::addFloatingBase); both use Pinocchio's coordinates, so q,
+// q̇, q̈ and τ carry over as they are.
 #pragma once
 
 #include "reference/lagrange.hpp"
@@ -66,6 +68,10 @@ inline geardyn::Model<double> toModel(const RefRobot& robot, RotorBodies bodies 
   builder.setGravity(robot.gravity);
   for (int i = 1; i <= n; ++i) {
     const RefJoint& joint = robot.joints[i - 1];
+    if (i == 1 && robot.floating_base) {
+      builder.addFloatingBase(links[1]);
+      continue;
+    }
     geardyn::Placement<double> placement;
     placement.rotation = joint.R0;
     placement.translation = joint.p0;
