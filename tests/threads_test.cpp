@@ -1,6 +1,7 @@
-// One Model shared read-only by several threads, each with its own Data: rnea, B, C, aba
-// and the regressor computed concurrently equal a single-threaded run bit for bit. The
-// ThreadSanitizer build of this file (`./run tsan`) checks that nothing races.
+// One Model shared read-only by several threads, each with its own Data: rnea, B, C, aba,
+// the regressor and the centroidal momentum computed concurrently equal a single-threaded
+// run bit for bit, with a fixed and with a floating base.
+// The ThreadSanitizer build of this file (`./run tsan`) checks that nothing races.
 #include "reference/random_robot.hpp"
 #include "support/from_reference.hpp"
 
@@ -40,15 +41,18 @@ struct Results {
   MatrixXd C;      // coriolisMatrix
   VectorXd ddq;    // aba
   MatrixXd Y;      // regressor
+  VectorXd h_G;    // centroidalMomentum
 };
 
-std::vector<State> states(int dof) {
+// q within [-3, 3] (a fixed base, the draws of old) or geardyn::randomConfiguration.
+std::vector<State> states(const geardyn::Model<double>& model) {
+  const int dof = model.nv();
   const RotorModel rotor_models[] = {RotorModel::Complete, RotorModel::Approximate, RotorModel::Rigid};
   std::vector<State> result(kIterations);
   for (int k = 0; k < kIterations; ++k) {
     std::mt19937 rng(70000 + k);
     State& s = result[static_cast<std::size_t>(k)];
-    s.q = geardyn_test::randomVector(rng, dof, 3.0);
+    s.q = model.hasFloatingBase() ? geardyn::randomConfiguration(model, rng) : geardyn_test::randomVector(rng, dof, 3.0);
     s.dq = geardyn_test::randomVector(rng, dof, 2.0);
     s.ddq = geardyn_test::randomVector(rng, dof, 5.0);
     s.tau = geardyn_test::randomVector(rng, dof, 20.0);
@@ -64,6 +68,7 @@ Results compute(const geardyn::Model<double>& model, geardyn::Data<double>& data
   r.C = geardyn::coriolisMatrix(model, data, s.q, s.dq, s.rotor_model);
   r.ddq = geardyn::aba(model, data, s.q, s.dq, s.tau, s.rotor_model);
   r.Y = geardyn::regressor(model, data, s.q, s.dq, s.ddq, s.rotor_model);
+  r.h_G = geardyn::centroidalMomentum(model, data, s.q, s.dq, s.rotor_model);
   return r;
 }
 
@@ -76,7 +81,7 @@ template <class Derived> bool bitIdentical(const Eigen::DenseBase<Derived>& a, c
 // starting at another state (so that different states are in flight together and each
 // Data has another history), and compares every result with the single-threaded one.
 void expectSameAsSingleThreaded(const geardyn::Model<double>& model) {
-  const std::vector<State> all = states(model.nv());
+  const std::vector<State> all = states(model);
 
   std::vector<Results> expected;
   {
@@ -114,7 +119,7 @@ void expectSameAsSingleThreaded(const geardyn::Model<double>& model) {
       const Results& a = got[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];
       const Results& b = expected[static_cast<std::size_t>(k)];
       const bool same = bitIdentical(a.tau, b.tau) && bitIdentical(a.B, b.B) && bitIdentical(a.C, b.C) &&
-                        bitIdentical(a.ddq, b.ddq) && bitIdentical(a.Y, b.Y);
+                        bitIdentical(a.ddq, b.ddq) && bitIdentical(a.Y, b.Y) && bitIdentical(a.h_G, b.h_G);
       if (!same && ++mismatches <= 3) ADD_FAILURE() << "thread " << t << ", state " << k << " differs";
     }
     EXPECT_EQ(mismatches, 0) << "thread " << t;
@@ -128,6 +133,18 @@ TEST(Threads, RandomTreeWithRotorsSharedByFourThreads) {
   options.tree = true;
   options.foreign_mount_probability = 0.5;  // aba's ports as well as plain parents
   const geardyn::Model<double> model = geardyn_test::toModel(geardyn_test::randomRobot(rng, options));
+  expectSameAsSingleThreaded(model);
+}
+
+TEST(Threads, FloatingTreeWithRotorsInTheTrunkSharedByFourThreads) {
+  std::mt19937 rng(708);
+  geardyn_test::RandomRobotOptions options;
+  options.floating_base = true;
+  options.dof = 10;
+  options.tree = true;
+  options.foreign_mount_probability = 0.3;
+  const geardyn::Model<double> model = geardyn_test::toModel(geardyn_test::randomRobot(rng, options));
+  ASSERT_TRUE(model.hasFloatingBase());
   expectSameAsSingleThreaded(model);
 }
 
