@@ -121,17 +121,20 @@ inline void randomJointAndLink(std::mt19937& rng, RefJoint& joint) {
   joint.link_inertia = randomInertia(rng, joint.link_mass);
 }
 
-// Rotor of joint i on `mount_choice` (-1: the parent): the same draws, in the same order,
-// as randomRobot's after its choice of mount.
-inline void randomRotor(std::mt19937& rng, RefJoint& joint, int i, int mount_choice) {
+// Rotor of joint i, its mount (-1: the parent) from draw_mount() after its gear ratio,
+// mass and inertias; then its centre and axis.
+template <class DrawMount>
+void randomRotor(std::mt19937& rng, RefJoint& joint, int i, DrawMount draw_mount) {
   joint.has_rotor = true;
+  // Log-uniform magnitude: about 30% below 5, about 30% above 40.
   joint.gear_ratio = (chance(rng, 0.3) ? -1.0 : 1.0) * logUniform(rng, 1.0, 200.0);
   joint.rotor_mass = uniform(rng, 0.1, 2.0);
   joint.rotor_transverse = logUniform(rng, 1e-5, 1e-3);
-  joint.rotor_axial = joint.rotor_transverse * uniform(rng, 0.2, 2.0);
-  joint.rotor_mount = mount_choice;
+  joint.rotor_axial = joint.rotor_transverse * uniform(rng, 0.2, 2.0);  // I_m <= 2 I_t
+  joint.rotor_mount = draw_mount();
   const int mount = rotorMountLink(joint);
   joint.rotor_center = randomOffset(rng, 0.05, 0.5);
+  // The joint axis has a fixed direction in the mount only on the parent and on link i.
   const bool axis_fixed_in_mount = mount == joint.parent || mount == i;
   const Eigen::Vector3d joint_axis_in_mount = mount == i ? joint.axis : Eigen::Vector3d(joint.R0 * joint.axis);
   const double rotor_kind = uniform(rng, 0.0, 1.0);
@@ -181,7 +184,7 @@ inline RefRobot randomFloatingRobot(std::mt19937& rng, const RandomRobotOptions&
                       : mount_kind < opt.trunk_mount_probability + opt.foreign_mount_probability
                           ? std::uniform_int_distribution<int>(0, n)(rng)
                           : -1;
-    randomRotor(rng, joint, i, mount);
+    randomRotor(rng, joint, i, [mount] { return mount; });
   }
   return robot;
 }
@@ -213,40 +216,15 @@ inline RefRobot randomRobot(std::mt19937& rng, const RandomRobotOptions& opt) {
     RefJoint& joint = robot.joints[static_cast<std::size_t>(i - 1)];
     joint.prismatic = chance(rng, opt.prismatic_probability);
     joint.parent = opt.tree ? std::uniform_int_distribution<int>(0, i - 1)(rng) : i - 1;
-    joint.R0 = chance(rng, 0.8) ? randomRotation(rng) : Eigen::Matrix3d::Identity();
-    joint.p0 = chance(rng, 0.9) ? randomOffset(rng, 0.05, 1.0) : Eigen::Vector3d::Zero();
-    const double axis_kind = uniform(rng, 0.0, 1.0);
-    joint.axis = axis_kind < 0.4   ? Eigen::Vector3d::UnitZ()
-                 : axis_kind < 0.6 ? randomCoordinateAxis(rng)
-                                   : randomUnitVector(rng);
-    joint.link_mass = uniform(rng, 0.1, 10.0);
-    joint.link_com = randomOffset(rng, 0.0, 0.5);
-    joint.link_inertia = randomInertia(rng, joint.link_mass);
+    randomJointAndLink(rng, joint);
   }
   if (!opt.rotors) return robot;
   for (int i = 1; i <= n; ++i) {
     RefJoint& joint = robot.joints[static_cast<std::size_t>(i - 1)];
     if (chance(rng, opt.rotorless_probability)) continue;
-    joint.has_rotor = true;
-    // Log-uniform magnitude: about 30% below 5, about 30% above 40.
-    joint.gear_ratio = (chance(rng, 0.3) ? -1.0 : 1.0) * logUniform(rng, 1.0, 200.0);
-    joint.rotor_mass = uniform(rng, 0.1, 2.0);
-    joint.rotor_transverse = logUniform(rng, 1e-5, 1e-3);
-    joint.rotor_axial = joint.rotor_transverse * uniform(rng, 0.2, 2.0);  // I_m <= 2 I_t
-    joint.rotor_mount = chance(rng, opt.foreign_mount_probability) ? std::uniform_int_distribution<int>(0, n)(rng) : -1;
-    const int mount = rotorMountLink(joint);
-    joint.rotor_center = randomOffset(rng, 0.05, 0.5);
-    // The joint axis has a fixed direction in the mount only on the parent and on link i.
-    const bool axis_fixed_in_mount = mount == joint.parent || mount == i;
-    const Eigen::Vector3d joint_axis_in_mount = mount == i ? joint.axis : Eigen::Vector3d(joint.R0 * joint.axis);
-    const double rotor_kind = uniform(rng, 0.0, 1.0);
-    if (axis_fixed_in_mount && rotor_kind < 1.0 / 3.0) {
-      joint.rotor_axis = (chance(rng, 0.5) ? 1.0 : -1.0) * joint_axis_in_mount;
-    } else if (axis_fixed_in_mount && rotor_kind < 2.0 / 3.0) {
-      joint.rotor_axis = randomPerpendicular(rng, joint_axis_in_mount);
-    } else {
-      joint.rotor_axis = chance(rng, 0.3) ? randomCoordinateAxis(rng) : randomUnitVector(rng);
-    }
+    randomRotor(rng, joint, i, [&rng, &opt, n] {
+      return chance(rng, opt.foreign_mount_probability) ? std::uniform_int_distribution<int>(0, n)(rng) : -1;
+    });
   }
   return robot;
 }
