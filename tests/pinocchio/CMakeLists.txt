@@ -1,10 +1,35 @@
 # Cross-check against Pinocchio, when the `pin` wheel is installed
 # (`python3 -m pip install pin==4.1.0 example-robot-data==6.0.0`, as .ci/run does).
 #
+# Every test compares geardyn with Pinocchio on random states (geardyn's
+# randomConfiguration within the joint limits, a static state among them), joints matched
+# by name (geardyn numbers a link's children in document order, Pinocchio by name; a
+# continuous joint is one angle in geardyn, (cos q, sin q) in Pinocchio; a free-flyer's
+# [x y z qx qy qz qw] and [v; w] are the same in both), each quantity to 1e-9 relative to
+# max(|Pinocchio's|inf, 1), with every rotor model:
+#   rotors removed          = Pinocchio on the URDF as parsed;
+#   Rigid                   = Pinocchio with each rotor's rigid body added to its mount's inertia;
+#   Approximate             = the same with armature k_r^2 I_m;
+#   Complete                = Pinocchio on the extended tree (compare/extended_tree.hpp: each
+#                             rotor a body of its own on a revolute joint about its spin axis
+#                             at its centre, at theta_r = k_r q_j; an already counted rotor
+#                             body, rigid_body_in_mount_inertial, spins as I_m z z^T alone and
+#                             its mount gives that back), reduced by P (v_ext = P v):
+#                             tau = P^T tau_ext, M = P^T M_ext P, h = P^T h_ext, ddq = M^-1 (tau - h).
+# --full compares rnea, nonlinearEffects (pinocchio::nonLinearEffects), massMatrix
+# (pinocchio::crba, symmetrised, whole) and aba (pinocchio::aba with the same random tau;
+# held to 1e-9 where cond(M) <= 1e6, reported otherwise, its backward error always;
+# skipped where M is singular: massless links without armature); without it, rnea alone.
+# --frames N adds, for N states, on the model without rotors, every geardyn frame against
+# Pinocchio's frame of the same name: placement, velocity, acceleration, classical
+# acceleration, Jacobian and its time variation in LOCAL, WORLD and LOCAL_WORLD_ALIGNED;
+# centerOfMass (with velocity and acceleration), its Jacobian, centroidalMomentum and its
+# matrix; and the complete model's centroidal momentum, matrix and centre of mass against
+# the extended tree's (without the rotors on link 0, which geardyn leaves out).
+#
 # pinocchio_corpus: every URDF that example-robot-data ships (globbed here, at configure
-# time) that pinocchio::urdf::buildModel loads, geardyn must load as it is, and geardyn's
-# torques with rotors removed must equal pinocchio::rnea to 1e-9 on random states, joints
-# matched by name (mimic joints independent in both, Pinocchio's default); a file that
+# time) that pinocchio::urdf::buildModel loads, geardyn must load as it is and match, with
+# --full --frames 2 (mimic joints independent in both, Pinocchio's default); a file that
 # Pinocchio refuses is listed, not compared. Where the package's SRDF has <rotor_params>,
 # geardyn loads it too (LoadOptions::srdf) and its approximate model must equal Pinocchio
 # after pinocchio::srdf::loadRotorParameters. The SRDF of a URDF is the one of the same
@@ -13,11 +38,24 @@
 # talos_reduced_corrected.urdf) and simple_humanoid.srdf with simple_humanoid.urdf, the
 # only pairs whose SRDF has <rotor_params>. (The 6.0.0 wheel has no Python loaders to ask.)
 #
-# pinocchio_crosscheck.<model>: the bundled URDFs (examples/models/*.urdf), a test tree
-# and Drake's iiwa 14 and Panda (tests/models/drake): geardyn with rotors removed equals
-# pinocchio::rnea to 1e-9; the rigid and approximate rotor models equal Pinocchio with the
-# rotors' rigid bodies added to its inertias and armature k_r² I_m; the complete model
-# must differ on puma560, elbow and the tree.
+# pinocchio_corpus_floating: the same files with a free-flyer root in both
+# (LoadOptions::floating_base; buildModel(path, JointModelFreeFlyer(), model)) and random
+# rotors on every joint (geardyn-pinocchio-dump --synthetic-rotors: on the parent at the
+# joint's origin along its axis, on any ancestor with a random centre and axis, or already
+# in the parent's inertial), 10 states, --full --frames 2; the SRDFs are not read.
+#
+# pinocchio_floating.<robot>: legged robots and humanoids of example-robot-data one test
+# each, free-flyer and random rotors as above (some on the trunk, required), 25 states,
+# --full --frames 3; and the bundled Mini Cheetah on a free-flyer with its own rotors (the
+# ab/ad rotors on the trunk; its four unrealisable thigh inertias: geardyn warns, 4 times,
+# Pinocchio loads them as they are).
+#
+# pinocchio_crosscheck.<model>: the bundled URDFs (examples/models/*.urdf, fixed bases),
+# the test trees of models/ (tree.urdf; floating_tree.urdf, whose own `floating` joint
+# from a bodiless world is the free-flyer in both, with rotors on the trunk) and Drake's
+# iiwa 14 and Panda (tests/models/drake), --full --frames 3; the complete model must
+# differ from the approximate one on puma560, elbow, the trees and the Mini Cheetah, or
+# the rotor checks prove nothing.
 #
 # Two processes, two builds. The pin wheel ships urdfdom 6, TinyXML2 11 and
 # console_bridge of its own, while geardyn::urdf links Debian's urdfdom 3 and TinyXML2 9:
@@ -27,9 +65,11 @@
 #   - in one process, the two urdfdom and TinyXML2 libraries would export the same
 #     symbols, so the geardyn side, geardyn-pinocchio-dump (built here, linking
 #     geardyn::urdf), runs as a child process of geardyn-pinocchio-compare and prints
-#     its model and torques as text.
-# Each translation unit thus sees one Eigen: dump.cpp geardyn's, compare.cpp the one
-# pinocchio's config finds (Debian's when the wheel brings none).
+#     its model and results as text (the format: dump.cpp's header).
+# Each translation unit thus sees one Eigen: dump.cpp geardyn's, compare/'s the one
+# pinocchio's config finds (Debian's when the wheel brings none). compare/ instantiates
+# much of Pinocchio (about 4 minutes of compiler time, in two translation units built
+# GEARDYN_PINOCCHIO_COMPARE_JOBS at a time); the tests take about 10 s on two cores.
 #
 # Without the wheel the cross-check reports itself as skipped, unless it is required:
 # GEARDYN_REQUIRE_PINOCCHIO=ON, or the environment variable GEARDYN_REQUIRE_PINOCCHIO=1
@@ -38,7 +78,7 @@
 # cross-check off (GEARDYN_PINOCCHIO_CROSSCHECK=OFF, as ./run sanitize and tsan do) is
 # not affected.
 
-option(GEARDYN_PINOCCHIO_CROSSCHECK "Cross-check rnea against Pinocchio when the pin wheel is found" ON)
+option(GEARDYN_PINOCCHIO_CROSSCHECK "Cross-check geardyn against Pinocchio when the pin wheel is found" ON)
 option(GEARDYN_REQUIRE_PINOCCHIO
   "Fail at configure time when Pinocchio or example-robot-data is not found (also: environment GEARDYN_REQUIRE_PINOCCHIO=1)" OFF)
 set(GEARDYN_PINOCCHIO_PREFIX "" CACHE PATH
@@ -176,6 +216,14 @@ if(multi_config)
 else()
   set(compare_build_type "${CMAKE_BUILD_TYPE}")
 endif()
+# Its two translation units build in parallel, at most GEARDYN_PINOCCHIO_COMPARE_JOBS at
+# a time (the inner build tool does not share the outer one's job limit).
+set(GEARDYN_PINOCCHIO_COMPARE_JOBS 2 CACHE STRING
+  "Parallel compile jobs of the Pinocchio side of the cross-check (its own build, run by this one)")
+set(compare_config "")
+if(multi_config)
+  set(compare_config --config "$<CONFIG>")
+endif()
 ExternalProject_Add(geardyn-pinocchio-compare
   SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/compare"
   BINARY_DIR "${compare_dir}"
@@ -185,6 +233,7 @@ ExternalProject_Add(geardyn-pinocchio-compare
     "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
     "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
     "-DCMAKE_PREFIX_PATH=${pinocchio_prefix}"
+  BUILD_COMMAND "${CMAKE_COMMAND}" --build <BINARY_DIR> ${compare_config} --parallel ${GEARDYN_PINOCCHIO_COMPARE_JOBS}
   BUILD_ALWAYS ON          # its own build tool decides what is out of date
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS "${compare_exe}")
@@ -251,8 +300,40 @@ if(robots_dir)
   endif()
   add_test(NAME pinocchio_corpus
     COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>" --corpus "${corpus_list}"
-      --root "${robots_dir}" --label "example-robot-data ${robot_data_version}")
+      --root "${robots_dir}" --label "example-robot-data ${robot_data_version}" --full --frames 2)
   set_tests_properties(pinocchio_corpus PROPERTIES TIMEOUT 300 LABELS pinocchio)
+  # The same files, each with a free-flyer root and random rotors on every joint (the
+  # SRDFs are not read: their rotors would be replaced).
+  add_test(NAME pinocchio_corpus_floating
+    COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>" --corpus "${corpus_list}"
+      --root "${robots_dir}" --label "example-robot-data ${robot_data_version}" --floating-base --synthetic-rotors
+      --full --frames 2 --samples 10)
+  set_tests_properties(pinocchio_corpus_floating PROPERTIES TIMEOUT 300 LABELS pinocchio)
+
+  # Floating-base robots one test each: a free-flyer root (Pinocchio:
+  # buildModel(path, JointModelFreeFlyer(), model)), random rotors on every joint (some on
+  # the trunk), every check. name|file under robots/.
+  set(floating_robots
+    "solo12|solo_description/robots/solo12.urdf"
+    "anymal_b|anymal_b_simple_description/robots/anymal.urdf"
+    "anymal_c|anymal_c_simple_description/urdf/anymal.urdf"
+    "a1|a1_description/urdf/a1.urdf"
+    "go1|go1_description/urdf/go1.urdf"
+    "go2|go2_description/urdf/go2.urdf"
+    "hyq|hyq_description/robots/hyq_no_sensors.urdf"
+    "g1|g1_description/urdf/g1_29dof_rev_1_0.urdf"
+    "talos_reduced|talos_data/robots/talos_reduced.urdf"
+    "romeo|romeo_description/urdf/romeo.urdf")
+  foreach(entry IN LISTS floating_robots)
+    string(REPLACE "|" ";" entry "${entry}")
+    list(GET entry 0 name)
+    list(GET entry 1 file)
+    # A file missing from another example-robot-data version fails the test, by name.
+    add_test(NAME pinocchio_floating.${name}
+      COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>" --urdf "${robots_dir}/${file}"
+        --floating-base --synthetic-rotors --full --frames 3 --expect-coupling --expect-trunk-rotors)
+    set_tests_properties(pinocchio_floating.${name} PROPERTIES TIMEOUT 120 LABELS pinocchio)
+  endforeach()
 else()
   message(STATUS "Pinocchio cross-check: example-robot-data not found, only the bundled models "
     "(python3 -m pip install ${pinned_packages})")
@@ -283,8 +364,23 @@ foreach(urdf IN LISTS models)
   elseif(stem MATCHES "^(iiwa14_no_collision|panda_arm)$")
     # Every joint has its rotor: the approximate comparison is not vacuous.
     set(extra --expect-armature 7)
+  elseif(stem STREQUAL "floating_tree")
+    # Its own floating joint: a free-flyer in both without a root joint added.
+    set(extra --expect-coupling --expect-trunk-rotors --expect-armature 5 --expect-warnings 0)
+  elseif(stem STREQUAL "mini_cheetah")
+    # Fixed here (the trunk is link 0); pinocchio_floating.mini_cheetah floats it.
+    set(extra --expect-coupling --expect-armature 12 --expect-warnings 4)
   endif()
   add_test(NAME pinocchio_crosscheck.${stem}
-    COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>" --urdf "${urdf}" ${extra})
+    COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>" --urdf "${urdf}" --full --frames 3 ${extra})
   set_tests_properties(pinocchio_crosscheck.${stem} PROPERTIES TIMEOUT 120 LABELS pinocchio)
 endforeach()
+
+# The bundled Mini Cheetah on a free-flyer, with its own rotors (the ab/ad rotors on the
+# trunk, the other ones on moving links; its four thigh inertias are not realisable:
+# geardyn loads them with a warning each, Pinocchio as they are).
+add_test(NAME pinocchio_floating.mini_cheetah
+  COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>"
+    --urdf "${PROJECT_SOURCE_DIR}/examples/models/mini_cheetah.urdf" --floating-base --full --frames 3
+    --expect-coupling --expect-trunk-rotors --expect-armature 12 --expect-warnings 4)
+set_tests_properties(pinocchio_floating.mini_cheetah PROPERTIES TIMEOUT 120 LABELS pinocchio)

@@ -1,37 +1,71 @@
-// The Pinocchio side of the cross-check: loads a URDF with pinocchio::urdf::buildModel,
-// runs the geardyn side (geardyn-pinocchio-dump, a separate process: it links
+// The Pinocchio side of the cross-check: loads a URDF with pinocchio::urdf::buildModel
+// (with --floating-base: buildModel(path, JointModelFreeFlyer(), model), whose free-flyer is
+// `root_joint`), runs the geardyn side (geardyn-pinocchio-dump, a separate process: it links
 // geardyn::urdf with Debian's urdfdom, while the pin wheel brings urdfdom 6, TinyXML2 11
 // and console_bridge of its own, which cannot share one process) on the same file, maps
-// joints by name and compares the torques sample by sample:
+// joints by name and compares sample by sample:
 //
-//   geardyn, rotors removed        vs  pinocchio::rnea, the URDF as parsed, armature 0
-//   geardyn RotorModel::Rigid      vs  pinocchio::rnea, each rotor's rigid body added to
-//                                      its mount link's inertia, armature 0
-//   geardyn RotorModel::Approximate vs the same with armature[idx_v] = k_r² I_m, from the
-//                                      rotors geardyn read; with an SRDF, the armature
-//                                      pinocchio::srdf::loadRotorParameters computes from
-//                                      it (and the two armature vectors must agree)
-//   geardyn RotorModel::Complete   vs  the approximate one: must differ with
-//                                      --expect-coupling (the check is not vacuous)
+//   geardyn, rotors removed         vs  Pinocchio, the URDF as parsed, armature 0
+//   geardyn RotorModel::Rigid       vs  Pinocchio with each rotor's rigid body added to its
+//                                       mount link's inertia, armature 0
+//   geardyn RotorModel::Approximate vs  the same with armature[idx_v] = k_r² I_m, from the
+//                                       rotors geardyn read; with an SRDF, the armature
+//                                       pinocchio::srdf::loadRotorParameters computes from
+//                                       it (and the two armature vectors must agree)
+//   geardyn RotorModel::Complete    vs  Pinocchio on the extended tree (extended_tree.hpp:
+//                                       every rotor a body on a revolute joint of its own,
+//                                       at θ_r = k_r q_j), reduced by P: τ = Pᵀ τ_ext,
+//                                       M = Pᵀ M_ext P, h = Pᵀ h_ext, q̈ = M⁻¹ (τ − h)
+//   geardyn RotorModel::Complete    vs  geardyn's approximate model (equal to Pinocchio's
+//                                       armature model above): must differ with
+//                                       --expect-coupling (the rotor checks are not vacuous)
 //
-// Both load mimic joints as independent joints (Pinocchio's default, mimic = false).
+// always rnea; with --full also nonlinearEffects (pinocchio::nonLinearEffects), massMatrix
+// (pinocchio::crba, its strict lower triangle filled from the upper one, compared whole)
+// and aba (pinocchio::aba, with the same random τ). With --frames N, for the first N
+// samples, on the model without rotors: every geardyn frame (its links' and those of the
+// links merged by fixed joints) against Pinocchio's frame of the same name (a BODY frame
+// where there is one), on the same parent joint: framePlacement (data.oMf),
+// frameVelocity, frameAcceleration, frameClassicalAcceleration, frameJacobian and
+// frameJacobianTimeVariation in each ReferenceFrame (LOCAL, WORLD, LOCAL_WORLD_ALIGNED);
+// centerOfMass with its velocity and acceleration, centerOfMassJacobian, centroidalMomentum
+// (data.hg) and centroidalMomentumMatrix (data.Ag); and the complete model's centroidal
+// momentum, matrix and centre of mass against those of the extended tree without the
+// rotors on link 0 (Ag_ext P; geardyn leaves those out of the robot's momentum: they do not
+// move with it).
+//
+// Random states come from geardyn (randomConfiguration, within the joint limits); Pinocchio
+// gets the same configuration joint by joint (a free-flyer's seven coordinates as they are,
+// a continuous joint's angle as cos, sin). Both load mimic joints as independent joints
+// (Pinocchio's default, mimic = false). Each comparison is the largest over samples (and
+// frames) of |Δ|∞ / max(|Pinocchio's|∞, 1).
 //
 // Usage:
 //   geardyn-pinocchio-compare --dump <geardyn-pinocchio-dump> --urdf <file> [--srdf <file>]
-//       [--samples N] [--seed S] [--tolerance T] [--expect-coupling] [--expect-armature N]
+//       [options] [--expect-coupling] [--expect-armature N] [--expect-warnings N]
+//       [--expect-trunk-rotors]
 //     one file, which both must load; exit status 0 when every comparison holds.
 //   geardyn-pinocchio-compare --dump <geardyn-pinocchio-dump> --corpus <list> [--root DIR]
-//       [--label TEXT] [--samples N] [--seed S] [--tolerance T]
+//       [--label TEXT] [options]
 //     every file of <list> (one a line: the URDF, optionally a tab and an SRDF whose
 //     <rotor_params> both load): a file Pinocchio refuses is listed, not compared; every
 //     other one geardyn must load and match. Prints one line a file and a summary; exit
 //     status 0 when every file that Pinocchio loads passes.
+//   options: [--floating-base] [--synthetic-rotors] [--full] [--frames N] [--samples N]
+//       [--seed S] [--tolerance T]
+#include "common.hpp"
+
+#include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
 #include <pinocchio/parsers/srdf.hpp>
 #include <pinocchio/parsers/urdf.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <chrono>
@@ -49,30 +83,48 @@
 
 namespace {
 
+using namespace geardyn_pinocchio;
+
+struct Joint {
+  std::string name, type;  // type: revolute, prismatic or freeflyer
+  int idx_q = 0, nq = 1, idx_v = 0, nv = 1;
+};
+
 struct Rotor {
   int joint = 0;  // geardyn index 1..n
   double gear_ratio = 0, axial_inertia = 0, transverse_inertia = 0, mass = 0;
-  std::string mount;  // name of the joint moving the mount link; "-" for the base
+  std::string mount;  // name of the joint moving the mount link; "-" for link 0
   Eigen::Vector3d center = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitZ();
   bool in_mount_inertial = false;
 };
 
-struct Sample {
-  Eigen::VectorXd q, dq, ddq;
-  std::map<std::string, Eigen::VectorXd> tau;  // by rotor model: norotor, rigid, approximate, complete
+struct FrameLine {
+  std::string name;
+  int link = 0;
 };
 
 struct Dump {
   std::string error;                 // geardyn's load error; empty: loaded
   std::vector<std::string> warnings;  // LoadReport::warnings
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
-  std::vector<std::string> names;  // geardyn joint i at names[i-1]
-  std::vector<std::string> types;  // "revolute" or "prismatic"
+  int nq = -1, nv = -1;
+  std::vector<Joint> joints;  // geardyn joint i at joints[i-1]
   std::vector<Rotor> rotors;
+  std::vector<FrameLine> frames;
   std::vector<Sample> samples;
 };
 
-[[noreturn]] void fail(const std::string& message) { throw std::runtime_error(message); }
+struct Settings {
+  std::string dump;
+  int samples = 25;
+  unsigned seed = 20240601;
+  double tolerance = 1e-9;
+  bool floating_base = false, synthetic_rotors = false, full = false;
+  int frame_samples = 0;
+  bool expect_coupling = false, expect_trunk_rotors = false;
+  int expect_armature = -1;  // number of joints with k_r² I_m > 0 geardyn must read; -1: any
+  int expect_warnings = -1;  // number of geardyn load warnings; -1: any
+};
 
 std::string shellQuote(const std::string& word) {
   std::string quoted = "'";
@@ -80,28 +132,37 @@ std::string shellQuote(const std::string& word) {
   return quoted + "'";
 }
 
-Eigen::VectorXd readVector(std::istringstream& line, int size, const std::string& what) {
-  Eigen::VectorXd v(size);
-  for (int k = 0; k < size; ++k) {
-    if (!(line >> v[k])) fail("geardyn-pinocchio-dump: short line '" + what + "'");
+// The numbers left on a line; "nan" and "inf" too (strtod reads them, operator>> does not).
+Eigen::VectorXd readNumbers(std::istringstream& line) {
+  std::vector<double> numbers;
+  for (std::string word; line >> word;) {
+    char* end = nullptr;
+    const double x = std::strtod(word.c_str(), &end);
+    if (end == word.c_str() || *end != '\0') fail("geardyn-pinocchio-dump: '" + word + "' is no number");
+    numbers.push_back(x);
   }
-  return v;
+  return Eigen::Map<const Eigen::VectorXd>(numbers.data(), static_cast<Eigen::Index>(numbers.size()));
 }
 
 // Runs the geardyn side and parses what it prints (format: see dump.cpp). A load error
 // is returned in Dump::error; anything else that goes wrong throws.
-Dump runDump(const std::string& dump, const std::string& urdf, const std::string& srdf, int samples, unsigned seed) {
-  const std::string command = shellQuote(dump) + " " + shellQuote(urdf) + " " + std::to_string(samples) + " " +
-                              std::to_string(seed) + (srdf.empty() ? std::string() : " " + shellQuote(srdf)) + " 2>&1";
+Dump runDump(const Settings& settings, const std::string& urdf, const std::string& srdf, int samples) {
+  std::string command = shellQuote(settings.dump);
+  if (settings.floating_base) command += " --floating-base";
+  if (settings.synthetic_rotors) command += " --synthetic-rotors";
+  if (settings.full) command += " --full";
+  if (settings.frame_samples > 0) command += " --frames " + std::to_string(settings.frame_samples);
+  command += " " + shellQuote(urdf) + " " + std::to_string(samples) + " " + std::to_string(settings.seed) +
+             (srdf.empty() ? std::string() : " " + shellQuote(srdf)) + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) fail("cannot run " + command);
   std::string text;
-  char buffer[4096];
+  char buffer[1 << 16];
   for (size_t got; (got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, got);
   const int status = pclose(pipe);
 
   Dump out;
-  int dof = -1;
+  int joints = -1;
   std::istringstream lines(text);
   std::string raw;
   bool header = false;
@@ -110,6 +171,9 @@ Dump runDump(const std::string& dump, const std::string& urdf, const std::string
     std::string key;
     line >> key;
     if (key == "geardyn-pinocchio-dump") {
+      int version = 0;
+      line >> version;
+      if (version != 2) fail("geardyn-pinocchio-dump speaks format " + std::to_string(version) + ", not 2");
       header = true;
     } else if (key == "warning") {
       out.warnings.push_back(raw.size() > 8 ? raw.substr(8) : std::string());
@@ -118,41 +182,51 @@ Dump runDump(const std::string& dump, const std::string& urdf, const std::string
       if (status == 0) fail("geardyn-pinocchio-dump printed an error but exited 0:\n" + text);
       return out;
     } else if (key == "gravity") {
-      out.gravity = readVector(line, 3, key);
-    } else if (key == "dof") {
-      line >> dof;
+      const Eigen::VectorXd g = readNumbers(line);
+      if (g.size() != 3) fail("geardyn-pinocchio-dump: bad line '" + raw + "'");
+      out.gravity = g;
+    } else if (key == "sizes") {
+      line >> out.nq >> out.nv >> joints;
     } else if (key == "joint") {
       int i;
-      std::string name, type;
-      line >> i >> name >> type;
-      out.names.push_back(name);
-      out.types.push_back(type);
+      Joint j;
+      line >> i >> j.name >> j.type >> j.idx_q >> j.nq >> j.idx_v >> j.nv;
+      if (!line) fail("geardyn-pinocchio-dump: bad line '" + raw + "'");
+      out.joints.push_back(j);
     } else if (key == "rotor") {
       Rotor r;
       int in_mount = 0;
-      line >> r.joint >> r.gear_ratio >> r.axial_inertia >> r.transverse_inertia >> r.mass >> r.mount;
-      r.center = readVector(line, 3, key);
-      r.axis = readVector(line, 3, key);
-      line >> in_mount;
+      line >> r.joint >> r.gear_ratio >> r.axial_inertia >> r.transverse_inertia >> r.mass >> r.mount >> r.center.x() >>
+          r.center.y() >> r.center.z() >> r.axis.x() >> r.axis.y() >> r.axis.z() >> in_mount;
       if (!line) fail("geardyn-pinocchio-dump: bad line '" + raw + "'");
       r.in_mount_inertial = in_mount != 0;
       out.rotors.push_back(r);
+    } else if (key == "frame") {
+      int k;
+      FrameLine f;
+      line >> k >> f.name >> f.link;
+      if (!line || k != static_cast<int>(out.frames.size())) fail("geardyn-pinocchio-dump: bad line '" + raw + "'");
+      out.frames.push_back(f);
     } else if (key == "sample") {
       out.samples.emplace_back();
-    } else if (key == "q" || key == "dq" || key == "ddq" || key.rfind("tau_", 0) == 0) {
-      if (out.samples.empty() || dof < 0) fail("geardyn-pinocchio-dump: '" + key + "' outside a sample");
-      Sample& s = out.samples.back();
-      Eigen::VectorXd v = readVector(line, dof, key);
-      if (key == "q") s.q = v;
-      else if (key == "dq") s.dq = v;
-      else if (key == "ddq") s.ddq = v;
-      else s.tau[key.substr(4)] = v;
-    } else if (!key.empty() && key != "end") {
-      fail("geardyn-pinocchio-dump: unexpected line '" + raw + "'");
+    } else if (key == "end") {
+    } else if (!key.empty()) {
+      if (out.samples.empty()) fail("geardyn-pinocchio-dump: unexpected line '" + raw.substr(0, 80) + "'");
+      if (key == "fp" || key == "fv" || key == "fa" || key == "fac" || key == "fJ" || key == "fdJ") {
+        int k;
+        line >> k;
+        key += " " + std::to_string(k);
+      }
+      out.samples.back()[key] = readNumbers(line);
     }
   }
-  if (status != 0 || !header) fail("geardyn-pinocchio-dump failed (status " + std::to_string(status) + "):\n" + text);
-  if (dof < 0 || static_cast<int>(out.names.size()) != dof) fail("geardyn-pinocchio-dump: joint count mismatch");
+  if (status != 0 || !header) {
+    // Its last lines say why (a long dump is cut in the middle).
+    const std::string shown = text.size() <= 6000 ? text : text.substr(0, 2000) + "\n[...]\n" + text.substr(text.size() - 4000);
+    fail("geardyn-pinocchio-dump failed (status " + std::to_string(status) + "):\n" + shown);
+  }
+  if (out.nv < 0) fail("geardyn-pinocchio-dump: no sizes");
+  if (static_cast<int>(out.joints.size()) != joints) fail("geardyn-pinocchio-dump: joint count mismatch");
   if (static_cast<int>(out.samples.size()) != samples) fail("geardyn-pinocchio-dump: sample count mismatch");
   return out;
 }
@@ -162,95 +236,62 @@ bool isPrismatic(const std::string& shortname) {
          (shortname.size() == 12 && shortname.rfind("JointModelP", 0) == 0);  // JointModelPX/PY/PZ
 }
 
-// The pinocchio joint for each geardyn joint, checked: same names, same count, one
-// velocity each, same kind. Pinocchio numbers joints depth-first too, but orders a
-// link's children by joint name (urdfdom keeps joints in a std::map), geardyn by
-// document order: only names are compared, never indices.
-std::vector<pinocchio::JointIndex> mapJoints(const pinocchio::Model& model, const Dump& dump, bool& reordered) {
-  const int n = static_cast<int>(dump.names.size());
-  if (model.nv != n) {
+Mapping mapJoints(const pin::Model& model, const Dump& dump) {
+  const int n = static_cast<int>(dump.joints.size());
+  if (model.nv != dump.nv || static_cast<int>(model.njoints) - 1 != n) {
     std::ostringstream message;
-    message << "pinocchio has nv = " << model.nv << " velocity coordinates, geardyn " << n << " joints; pinocchio joints:";
-    for (pinocchio::JointIndex j = 1; j < model.joints.size(); ++j) message << " " << model.names[j];
+    message << "pinocchio has nv = " << model.nv << " and " << model.njoints - 1 << " joints, geardyn nv = " << dump.nv
+            << " and " << n << " joints; pinocchio joints:";
+    for (pin::JointIndex j = 1; j < model.joints.size(); ++j) message << " " << model.names[j];
     fail(message.str());
   }
-  std::vector<pinocchio::JointIndex> ids;
-  reordered = false;
+  Mapping out;
+  out.v.assign(static_cast<size_t>(dump.nv), -1);
   for (int i = 1; i <= n; ++i) {
-    const std::string& name = dump.names[i - 1];
-    if (!model.existJointName(name)) fail("pinocchio has no joint named '" + name + "'");
-    const pinocchio::JointIndex j = model.getJointId(name);
+    const Joint& joint = dump.joints[i - 1];
+    if (!model.existJointName(joint.name)) fail("pinocchio has no joint named '" + joint.name + "'");
+    const pin::JointIndex j = model.getJointId(joint.name);
     const std::string shortname = model.joints[j].shortname();
-    if (model.nvs[j] != 1) fail("pinocchio joint '" + name + "' (" + shortname + ") has nv != 1");
-    if (isPrismatic(shortname) != (dump.types[i - 1] == "prismatic")) {
-      fail("joint '" + name + "': geardyn " + dump.types[i - 1] + ", pinocchio " + shortname);
+    const bool free = shortname == "JointModelFreeFlyer";
+    if (free != (joint.type == "freeflyer") || (!free && isPrismatic(shortname) != (joint.type == "prismatic"))) {
+      fail("joint '" + joint.name + "': geardyn " + joint.type + ", pinocchio " + shortname);
     }
-    if (static_cast<int>(j) != i) reordered = true;
-    ids.push_back(j);
+    if (model.nvs[j] != joint.nv) fail("joint '" + joint.name + "': nv differs (" + shortname + ")");
+    if (static_cast<int>(j) != i || model.idx_vs[j] != joint.idx_v) out.reordered = true;
+    out.ids.push_back(j);
+    for (int k = 0; k < joint.nv; ++k) out.v[joint.idx_v + k] = model.idx_vs[j] + k;
   }
-  return ids;
+  return out;
 }
 
-// Pinocchio's configuration for geardyn's q: revolute and prismatic joints take q as is;
-// unbounded (continuous) ones have nq = 2 and take (cos q, sin q).
-Eigen::VectorXd pinocchioConfiguration(const pinocchio::Model& model, const std::vector<pinocchio::JointIndex>& ids,
-                                       const Eigen::VectorXd& q) {
-  Eigen::VectorXd out = pinocchio::neutral(model);
-  for (size_t k = 0; k < ids.size(); ++k) {
-    const pinocchio::JointIndex j = ids[k];
+// Pinocchio's configuration for geardyn's q: a free-flyer's [x y z qx qy qz qw] and
+// revolute and prismatic coordinates as they are; unbounded (continuous) joints have
+// nq = 2 in Pinocchio and take (cos q, sin q).
+Eigen::VectorXd toPinocchioConfiguration(const pin::Model& model, const Mapping& map, const Dump& dump,
+                                         const Eigen::VectorXd& q) {
+  Eigen::VectorXd out = pin::neutral(model);
+  for (size_t k = 0; k < map.ids.size(); ++k) {
+    const pin::JointIndex j = map.ids[k];
+    const Joint& joint = dump.joints[k];
     const int iq = model.idx_qs[j];
-    if (model.nqs[j] == 1) {
-      out[iq] = q[k];
-    } else if (model.nqs[j] == 2) {
-      out[iq] = std::cos(q[k]);
-      out[iq + 1] = std::sin(q[k]);
+    if (model.nqs[j] == joint.nq) {
+      out.segment(iq, joint.nq) = q.segment(joint.idx_q, joint.nq);
+    } else if (model.nqs[j] == 2 && joint.nq == 1) {
+      out[iq] = std::cos(q[joint.idx_q]);
+      out[iq + 1] = std::sin(q[joint.idx_q]);
     } else {
-      fail("joint '" + model.names[j] + "' has nq = " + std::to_string(model.nqs[j]));
+      fail("joint '" + model.names[j] + "' has nq = " + std::to_string(model.nqs[j]) + " in pinocchio, " +
+           std::to_string(joint.nq) + " in geardyn");
     }
   }
   return out;
 }
 
-Eigen::VectorXd toPinocchioVelocity(const pinocchio::Model& model, const std::vector<pinocchio::JointIndex>& ids,
-                                    const Eigen::VectorXd& v) {
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(model.nv);
-  for (size_t k = 0; k < ids.size(); ++k) out[model.idx_vs[ids[k]]] = v[k];
+Eigen::VectorXd toPinocchioVelocity(const Mapping& map, const Eigen::VectorXd& v) {
+  Eigen::VectorXd out(v.size());
+  for (Eigen::Index k = 0; k < v.size(); ++k) out[map.v[k]] = v[k];
   return out;
 }
-
-Eigen::VectorXd toGeardynOrder(const pinocchio::Model& model, const std::vector<pinocchio::JointIndex>& ids,
-                               const Eigen::VectorXd& tau) {
-  Eigen::VectorXd out(ids.size());
-  for (size_t k = 0; k < ids.size(); ++k) out[k] = tau[model.idx_vs[ids[k]]];
-  return out;
-}
-
-// |v|∞, 0 for an empty vector (a model without moving joints).
-double maxAbs(const Eigen::VectorXd& v) { return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>(); }
-
-struct Comparison {
-  std::string label;
-  double max_relative = 0;  // max over samples of |Δτ|∞ / max(|τ_pinocchio|∞, 1)
-  double max_absolute = 0;
-  double max_tau = 0;
-};
-
-void accumulate(Comparison& c, const Eigen::VectorXd& geardyn, const Eigen::VectorXd& reference) {
-  const double absolute = maxAbs(geardyn - reference);
-  const double scale = std::max(maxAbs(reference), 1.0);
-  c.max_absolute = std::max(c.max_absolute, absolute);
-  c.max_relative = std::max(c.max_relative, absolute / scale);
-  c.max_tau = std::max(c.max_tau, maxAbs(reference));
-}
-
-struct Settings {
-  std::string dump;
-  int samples = 25;
-  unsigned seed = 20240601;
-  double tolerance = 1e-9;
-  bool expect_coupling = false;
-  int expect_armature = -1;  // number of joints with k_r² I_m > 0 geardyn must read; -1: any
-};
 
 struct Case {
   std::string urdf, srdf;
@@ -261,9 +302,9 @@ enum class Outcome { Pass, Fail, PinocchioRefuses };
 struct Result {
   Outcome outcome = Outcome::Fail;
   bool geardyn_loaded = false;
-  std::string message;   // why Pinocchio or geardyn refused, or what failed
-  std::string details;   // the comparison table
-  std::string summary;   // one line: joints, rotors, worst errors
+  std::string message;  // why Pinocchio or geardyn refused, or what failed
+  std::string details;  // the comparison table
+  std::string summary;  // one line: joints, rotors, worst errors
 };
 
 std::string scientific(double x) {
@@ -272,18 +313,56 @@ std::string scientific(double x) {
   return s.str();
 }
 
+pin::JointIndex mountJoint(const pin::Model& model, const std::string& mount) {
+  if (mount == "-") return 0;
+  if (!model.existJointName(mount)) fail("rotor mount '" + mount + "' is no pinocchio joint");
+  return model.getJointId(mount);
+}
+
+// pinocchio::crba's upper triangle made whole.
+Eigen::MatrixXd symmetricCrba(const pin::Model& model, pin::Data& data, const Eigen::VectorXd& q) {
+  Eigen::MatrixXd M = pin::crba(model, data, q);
+  M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
+  return M;
+}
+
+// Pinocchio's frame for each geardyn frame, by name (a BODY frame where there is one), on
+// the joint that moves the same link.
+std::vector<pin::FrameIndex> mapFrames(const pin::Model& model, const Dump& dump) {
+  std::vector<pin::FrameIndex> ids;
+  for (const FrameLine& f : dump.frames) {
+    pin::FrameIndex id;
+    if (model.existFrame(f.name, pin::BODY)) id = model.getFrameId(f.name, pin::BODY);
+    else if (model.existFrame(f.name)) id = model.getFrameId(f.name);
+    else fail("pinocchio has no frame named '" + f.name + "'");
+    const std::string joint = f.link == 0 ? "universe" : dump.joints.at(static_cast<size_t>(f.link - 1)).name;
+    const std::string pin_joint = model.names[model.frames[id].parentJoint];
+    if (pin_joint != joint) {
+      fail("frame '" + f.name + "' is on joint '" + joint + "' in geardyn, on '" + pin_joint + "' in pinocchio");
+    }
+    ids.push_back(id);
+  }
+  return ids;
+}
+
 // Loads `c` with both libraries and compares; never throws.
-Result compareCase(const Case& c, const Settings& settings) {
+Result compareCase(const Case& given, const Settings& settings) {
+  // With --synthetic-rotors the SRDF's rotors would be replaced: it is not read.
+  const Case c{given.urdf, settings.synthetic_rotors ? std::string() : given.srdf};
   Result result;
-  pinocchio::Model plain;
+  Models m;
   try {
-    pinocchio::urdf::buildModel(c.urdf, plain);
+    if (settings.floating_base) {
+      pin::urdf::buildModel(c.urdf, pin::JointModelFreeFlyer(), m.plain);
+    } else {
+      pin::urdf::buildModel(c.urdf, m.plain);
+    }
   } catch (const std::exception& e) {
     result.outcome = Outcome::PinocchioRefuses;
     result.message = e.what();
     // For the record: does geardyn load what Pinocchio refuses?
     try {
-      const Dump dump = runDump(settings.dump, c.urdf, c.srdf, 0, settings.seed);
+      const Dump dump = runDump(settings, c.urdf, c.srdf, 0);
       result.geardyn_loaded = dump.error.empty();
       if (!dump.error.empty()) result.message += " (geardyn: " + dump.error + ")";
     } catch (const std::exception&) {
@@ -292,112 +371,245 @@ Result compareCase(const Case& c, const Settings& settings) {
   }
 
   try {
-    const Dump dump = runDump(settings.dump, c.urdf, c.srdf, settings.samples, settings.seed);
+    const auto start = std::chrono::steady_clock::now();
+    const Dump dump = runDump(settings, c.urdf, c.srdf, settings.samples);
+    const double dump_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!dump.error.empty()) {
       result.message = "geardyn refuses what Pinocchio loads: " + dump.error;
       return result;
     }
     result.geardyn_loaded = true;
 
+    pin::Model& plain = m.plain;
     plain.gravity.linear(dump.gravity);
     plain.armature.setZero();
-    bool reordered = false;
-    const std::vector<pinocchio::JointIndex> ids = mapJoints(plain, dump, reordered);
+    const Mapping map = mapJoints(plain, dump);
+    const int nq = dump.nq, nv = dump.nv;
 
     // Each rotor's rigid body on its mount link (unless the URDF's inertial holds it
     // already): mass at its centre, inertia I_t 1 + (I_m − I_t) z zᵀ, in the mount
     // link's frame, which is the frame of the pinocchio joint that moves that link.
-    pinocchio::Model rotors = plain;
+    m.rotors = plain;
     bool any_rigid_body = false;
+    int trunk_rotors = 0, base_rotors = 0;
+    const bool floating = !dump.joints.empty() && dump.joints.front().type == "freeflyer";
     for (const Rotor& r : dump.rotors) {
-      if (r.in_mount_inertial || r.mount == "-") continue;
-      if (!rotors.existJointName(r.mount)) fail("rotor mount '" + r.mount + "' is no pinocchio joint");
-      const Eigen::Vector3d z = r.axis.normalized();
+      RotorBody body;
+      body.driven = map.ids.at(static_cast<size_t>(r.joint - 1));
+      body.mount = mountJoint(plain, r.mount);
+      body.gear_ratio = r.gear_ratio;
+      body.center = r.center;
+      body.axis = r.axis.normalized();
+      body.mass = r.mass;
+      body.axial_inertia = r.axial_inertia;
+      body.transverse_inertia = r.transverse_inertia;
+      body.in_mount_inertial = r.in_mount_inertial;
+      m.bodies.push_back(body);
+      if (floating && r.mount == dump.joints.front().name) ++trunk_rotors;
+      if (body.mount == 0) ++base_rotors;
+      if (r.in_mount_inertial || body.mount == 0) continue;
+      const Eigen::Vector3d& z = body.axis;
       const Eigen::Matrix3d inertia = r.transverse_inertia * Eigen::Matrix3d::Identity() +
                                       (r.axial_inertia - r.transverse_inertia) * z * z.transpose();
-      rotors.inertias[rotors.getJointId(r.mount)] += pinocchio::Inertia(r.mass, r.center, inertia);
+      m.rotors.inertias[body.mount] += pin::Inertia(r.mass, r.center, inertia);
       any_rigid_body = true;
     }
+    m.extended = geardyn_pinocchio::extendTree(plain, m.bodies);
+    for (const RotorBody& body : m.bodies) {
+      if (body.mount != 0) m.moving_bodies.push_back(body);
+    }
+    m.moving = geardyn_pinocchio::extendTree(plain, m.moving_bodies);
+
     // geardyn's armature k_r² I_m, joint by joint.
-    Eigen::VectorXd geardyn_armature = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(ids.size()));
-    for (const Rotor& r : dump.rotors) geardyn_armature[r.joint - 1] = r.gear_ratio * r.gear_ratio * r.axial_inertia;
+    Eigen::VectorXd geardyn_armature = Eigen::VectorXd::Zero(nv);
+    for (const Rotor& r : dump.rotors) {
+      geardyn_armature[dump.joints.at(static_cast<size_t>(r.joint - 1)).idx_v] = r.gear_ratio * r.gear_ratio * r.axial_inertia;
+    }
     const int armature_count = static_cast<int>((geardyn_armature.array() != 0.0).count());
 
-    pinocchio::Model armature = rotors;
+    m.armature = m.rotors;
     double armature_error = 0;
     if (c.srdf.empty()) {
-      for (size_t k = 0; k < ids.size(); ++k) armature.armature[armature.idx_vs[ids[k]]] = geardyn_armature[k];
+      m.armature.armature = toPinocchioVelocity(map, geardyn_armature);
     } else {
       // Pinocchio reads the SRDF itself: armature += k_r² I_m for every <rotor_params>
       // joint of the model.
-      pinocchio::srdf::loadRotorParameters(armature, c.srdf, false);
-      const Eigen::VectorXd pinocchio_armature = toGeardynOrder(armature, ids, armature.armature);
+      pin::srdf::loadRotorParameters(m.armature, c.srdf, false);
+      const Eigen::VectorXd pinocchio_armature = toGeardynVelocity(map, m.armature.armature);
       armature_error = maxAbs(geardyn_armature - pinocchio_armature);
       const double scale = maxAbs(pinocchio_armature);
       if (armature_error > settings.tolerance * scale) {
         std::ostringstream message;
         message << "armature differs: max |geardyn k_r^2 I_m - pinocchio armature| = " << armature_error
                 << " (pinocchio's up to " << scale << "):";
-        for (size_t k = 0; k < ids.size(); ++k) {
-          if (geardyn_armature[k] != pinocchio_armature[k]) {
-            message << " " << dump.names[k] << " " << geardyn_armature[k] << " vs " << pinocchio_armature[k];
+        for (const Joint& joint : dump.joints) {
+          for (int k = joint.idx_v; k < joint.idx_v + joint.nv; ++k) {
+            if (geardyn_armature[k] != pinocchio_armature[k]) {
+              message << " " << joint.name << " " << geardyn_armature[k] << " vs " << pinocchio_armature[k];
+            }
           }
         }
         fail(message.str());
       }
     }
 
-    pinocchio::Data plain_data(plain), rotors_data(rotors), armature_data(armature);
-    Comparison norotor{"rotors removed vs pinocchio (URDF inertias)"};
-    Comparison rigid{"Rigid vs pinocchio (+ rotor bodies)"};
-    Comparison approximate{c.srdf.empty() ? "Approximate vs pinocchio (+ rotor bodies, armature k^2 I_m)"
-                                          : "Approximate vs pinocchio (+ rotor bodies, loadRotorParameters)"};
-    Comparison complete{"Complete vs pinocchio armature (expected to differ)"};
-    for (const Sample& s : dump.samples) {
-      for (const char* key : {"norotor", "rigid", "approximate", "complete"}) {
-        if (!s.tau.count(key)) fail(std::string("geardyn-pinocchio-dump: sample without tau_") + key);
+    std::vector<pin::FrameIndex> frame_ids;
+    if (settings.frame_samples > 0) frame_ids = mapFrames(plain, dump);
+
+    pin::Data plain_data(plain), rotors_data(m.rotors), armature_data(m.armature), ext_data(m.extended.model);
+    const struct {
+      const char* key;
+      const char* label;
+      const pin::Model* model;
+      pin::Data* data;
+    } references[] = {{"norotor", "rotors removed vs pinocchio (URDF inertias)", &plain, &plain_data},
+                      {"rigid", "Rigid vs pinocchio (+ rotor bodies)", &m.rotors, &rotors_data},
+                      {"approximate",
+                       c.srdf.empty() ? "Approximate vs pinocchio (+ rotor bodies, armature k^2 I_m)"
+                                      : "Approximate vs pinocchio (+ rotor bodies, loadRotorParameters)",
+                       &m.armature, &armature_data}};
+    const std::string complete_label = "Complete vs pinocchio extended tree (P^T ext P)";
+    Comparisons checks;
+    Comparison coupling{"rnea: Complete vs Approximate (expected to differ)"};
+    const Eigen::MatrixXd& P = m.extended.P;
+    const pin::Model& ext = m.extended.model;
+    // aba: geardyn's q̈ against Pinocchio's where M (Pinocchio's, in Pinocchio's order) is
+    // well conditioned (cond(M) <= 1e6: round-off alone keeps both within 1e-10 of the
+    // exact q̈); on worse conditioned states (icub's nearly massless links) the forward
+    // error of any solver grows with cond(M), and the comparison is reported only. Always
+    // required: the residual, Pinocchio's rnea at geardyn's q̈ against the τ it was given,
+    // relative to max(|τ|∞, |M|∞ |q̈|∞, 1) (the normwise backward error, which
+    // conditioning does not amplify). Not compared where M is singular (massless links
+    // without armature: q̈ is undefined there).
+    Eigen::VectorXd tau_in_current;  // the sample's τ, for compareAba
+    double worst_condition = 0;
+    int singular_states = 0;
+    const auto compareAba = [&](const std::string& label, const Eigen::MatrixXd& M, const Eigen::VectorXd& geardyn_ddq,
+                                const Eigen::VectorXd& pinocchio_ddq, const auto& pinocchioRnea) {
+      if (M.size() == 0) return;  // no moving joints
+      const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues();
+      const double largest = eigenvalues.size() ? eigenvalues.maxCoeff() : 1.0, smallest = eigenvalues.size() ? eigenvalues.minCoeff() : 1.0;
+      if (!(smallest > 1e-13 * largest)) {
+        ++singular_states;
+        return;
       }
-      const Eigen::VectorXd q = pinocchioConfiguration(plain, ids, s.q);
-      const Eigen::VectorXd v = toPinocchioVelocity(plain, ids, s.dq);
-      const Eigen::VectorXd a = toPinocchioVelocity(plain, ids, s.ddq);
-      const Eigen::VectorXd tau_plain = toGeardynOrder(plain, ids, pinocchio::rnea(plain, plain_data, q, v, a));
-      const Eigen::VectorXd tau_rotors = toGeardynOrder(rotors, ids, pinocchio::rnea(rotors, rotors_data, q, v, a));
-      const Eigen::VectorXd tau_armature =
-          toGeardynOrder(armature, ids, pinocchio::rnea(armature, armature_data, q, v, a));
-      accumulate(norotor, s.tau.at("norotor"), tau_plain);
-      accumulate(rigid, s.tau.at("rigid"), tau_rotors);
-      accumulate(approximate, s.tau.at("approximate"), tau_armature);
-      accumulate(complete, s.tau.at("complete"), tau_armature);
+      const double condition = largest / smallest;
+      worst_condition = std::max(worst_condition, condition);
+      const bool conditioned = condition <= 1e6;
+      checks.add(label + (conditioned ? "" : " [cond(M) > 1e6: reported only]"), geardyn_ddq, pinocchio_ddq, conditioned);
+      // The normwise backward error |M q̈ + h − τ|∞ / max(|τ|∞, |M|∞ |q̈|∞, 1).
+      const Eigen::VectorXd tau_in_geardyn = toGeardynVelocity(map, tau_in_current);
+      const double norm_M = M.size() ? M.cwiseAbs().rowwise().sum().maxCoeff() : 0.0;
+      checks.add(label + " residual: rnea at geardyn's ddq vs tau", pinocchioRnea(toPinocchioVelocity(map, geardyn_ddq)),
+                 tau_in_geardyn, true, std::max(1.0, norm_M * maxAbs(geardyn_ddq)));
+    };
+    for (size_t index = 0; index < dump.samples.size(); ++index) {
+      const Sample& s = dump.samples[index];
+      const Eigen::VectorXd q = toPinocchioConfiguration(plain, map, dump, entry(s, "q", nq));
+      const Eigen::VectorXd v = toPinocchioVelocity(map, entry(s, "dq", nv));
+      const Eigen::VectorXd a = toPinocchioVelocity(map, entry(s, "ddq", nv));
+      const Eigen::VectorXd tau_in = toPinocchioVelocity(map, entry(s, "tau_in", nv));
+      tau_in_current = tau_in;
+      for (const auto& ref : references) {
+        const std::string key = ref.key;
+        const pin::Model& model = *ref.model;
+        pin::Data& data = *ref.data;
+        checks.add("rnea: " + std::string(ref.label), entry(s, "tau_" + key, nv),
+                   toGeardynVelocity(map, pin::rnea(model, data, q, v, a)));
+        if (!settings.full) continue;
+        checks.add("nonlinearEffects: " + std::string(ref.label), entry(s, "nle_" + key, nv),
+                   toGeardynVelocity(map, pin::nonLinearEffects(model, data, q, v)));
+        const Eigen::MatrixXd M = symmetricCrba(model, data, q);
+        checks.add("massMatrix: " + std::string(ref.label), matrixEntry(s, "M_" + key, nv, nv),
+                   toGeardynColumns(map, M, true));
+        compareAba("aba: " + std::string(ref.label), M, entry(s, "aba_" + key, nv),
+                   toGeardynVelocity(map, pin::aba(model, data, q, v, tau_in)), [&](const Eigen::VectorXd& ddq) {
+                     return toGeardynVelocity(map, pin::rnea(model, data, q, v, ddq));
+                   });
+      }
+      // The complete model: the extended tree reduced by P.
+      // (Plain vectors, not expressions: Pinocchio's precompiled instances take VectorXd.)
+      const Eigen::VectorXd q_ext = m.extended.configuration(plain, m.bodies, q);
+      const Eigen::VectorXd v_ext = P * v, a_ext = P * a;
+      const Eigen::VectorXd tau_complete = P.transpose() * pin::rnea(ext, ext_data, q_ext, v_ext, a_ext);
+      checks.add("rnea: " + complete_label, entry(s, "tau_complete", nv), toGeardynVelocity(map, tau_complete));
+      {
+        const Eigen::VectorXd& g = entry(s, "tau_complete", nv);
+        const Eigen::VectorXd& r = entry(s, "tau_approximate", nv);
+        const double d = maxAbs(g - r) / std::max(maxAbs(r), 1.0);
+        coupling.max_relative = std::max(coupling.max_relative, d);
+        coupling.max_absolute = std::max(coupling.max_absolute, maxAbs(g - r));
+      }
+      if (settings.full) {
+        const Eigen::VectorXd h = P.transpose() * pin::nonLinearEffects(ext, ext_data, q_ext, v_ext);
+        const Eigen::MatrixXd M = P.transpose() * symmetricCrba(ext, ext_data, q_ext) * P;
+        checks.add("nonlinearEffects: " + complete_label, entry(s, "nle_complete", nv), toGeardynVelocity(map, h));
+        checks.add("massMatrix: " + complete_label, matrixEntry(s, "M_complete", nv, nv), toGeardynColumns(map, M, true));
+        const Eigen::VectorXd ddq = M.ldlt().solve(tau_in - h);
+        compareAba("aba: " + complete_label + " M^-1 (tau - h)", M, entry(s, "aba_complete", nv),
+                   toGeardynVelocity(map, ddq), [&](const Eigen::VectorXd& ddq_pinocchio) {
+                     const Eigen::VectorXd a_ddq = P * ddq_pinocchio;
+                     return toGeardynVelocity(map, P.transpose() * pin::rnea(ext, ext_data, q_ext, v_ext, a_ddq));
+                   });
+      }
+      if (static_cast<int>(index) < settings.frame_samples) {
+        compareKinematics(m, map, frame_ids, s, q, v, a, checks);
+      }
     }
 
     std::ostringstream out;
-    out << "  " << dump.names.size() << " joints, " << dump.rotors.size() << " rotors (" << armature_count
-        << " with k_r^2 I_m > 0)" << (any_rigid_body ? " (rigid bodies added to pinocchio's inertias)" : "") << ", "
-        << dump.samples.size() << " samples, tolerance " << settings.tolerance << " relative to max(|tau|inf, 1)\n";
+    out << "  " << dump.joints.size() << " joints (nq " << nq << ", nv " << nv << "), " << dump.rotors.size()
+        << " rotors (" << armature_count << " with k_r^2 I_m > 0";
+    if (floating) out << ", " << trunk_rotors << " on the trunk";
+    if (base_rotors) out << ", " << base_rotors << " on link 0";
+    out << ")" << (any_rigid_body ? " (rigid bodies added to pinocchio's inertias)" : "") << ", "
+        << dump.samples.size() << " samples";
+    if (settings.frame_samples > 0) {
+      out << " (" << std::min<size_t>(static_cast<size_t>(settings.frame_samples), dump.samples.size())
+          << " with the kinematics of " << dump.frames.size() << " frames)";
+    }
+    out << ", tolerance " << settings.tolerance << " relative to max(|pinocchio's|inf, 1); geardyn's side "
+        << std::fixed << std::setprecision(2) << dump_seconds << " s\n";
+    out << "  extended tree: " << ext.njoints - 1 << " joints, nv " << ext.nv << "\n";
     if (!c.srdf.empty()) {
       out << "  rotor parameters from " << c.srdf << ": armature max |geardyn - pinocchio| " << scientific(armature_error)
           << "\n";
     }
-    if (reordered) {
+    if (settings.full) {
+      out << "  mass matrices: cond(M) up to " << scientific(worst_condition);
+      if (singular_states) out << "; " << singular_states << " singular (a massless link without armature): aba not compared there";
+      out << "\n";
+    }
+    if (map.reordered) {
       out << "  joint order differs (geardyn index -> pinocchio index):";
-      for (size_t k = 0; k < ids.size(); ++k) out << " " << dump.names[k] << " " << k + 1 << "->" << ids[k];
+      for (size_t k = 0; k < map.ids.size(); ++k) out << " " << dump.joints[k].name << " " << k + 1 << "->" << map.ids[k];
       out << "\n";
     }
     bool ok = true;
+    double worst = 0;
+    std::string worst_label;
     out << std::scientific << std::setprecision(2);
-    for (const Comparison* cmp : {&norotor, &rigid, &approximate}) {
-      const bool pass = cmp->max_relative <= settings.tolerance;
+    for (const Comparison& cmp : checks.list()) {
+      const bool pass = cmp.max_relative <= settings.tolerance;
+      if (!cmp.required) {
+        out << "  info " << std::left << std::setw(92) << cmp.label << std::right << " max rel " << cmp.max_relative
+            << "  abs " << cmp.max_absolute << "  (up to " << cmp.max_value << ")\n";
+        continue;
+      }
       ok = ok && pass;
-      out << "  " << (pass ? "ok   " : "FAIL ") << std::left << std::setw(64) << cmp->label << std::right
-          << " max rel " << cmp->max_relative << "  abs " << cmp->max_absolute << "  (|tau| up to " << cmp->max_tau
-          << ")\n";
+      if (cmp.max_relative >= worst) {
+        worst = cmp.max_relative;
+        worst_label = cmp.label;
+      }
+      out << "  " << (pass ? "ok   " : "FAIL ") << std::left << std::setw(92) << cmp.label << std::right << " max rel "
+          << cmp.max_relative << "  abs " << cmp.max_absolute << "  (up to " << cmp.max_value << ")\n";
     }
-    const bool coupled = complete.max_relative > 1e-6;
-    out << "  " << (settings.expect_coupling ? (coupled ? "ok   " : "FAIL ") : "info ") << std::left << std::setw(64)
-        << complete.label << std::right << " max rel " << complete.max_relative << "  abs " << complete.max_absolute
+    const bool coupled = coupling.max_relative > 1e-6;
+    out << "  " << (settings.expect_coupling ? (coupled ? "ok   " : "FAIL ") : "info ") << std::left << std::setw(92)
+        << coupling.label << std::right << " max rel " << coupling.max_relative << "  abs " << coupling.max_absolute
         << "\n";
     if (settings.expect_coupling && !coupled) {
-      out << "  the complete model should differ from pinocchio's armature model here (rotor coupling)\n";
+      out << "  the complete model should differ from the approximate one here (rotor coupling)\n";
       ok = false;
     }
     if (settings.expect_armature >= 0 && armature_count != settings.expect_armature) {
@@ -405,16 +617,24 @@ Result compareCase(const Case& c, const Settings& settings) {
           << settings.expect_armature << "\n";
       ok = false;
     }
+    if (settings.expect_trunk_rotors && trunk_rotors == 0) {
+      out << "  FAIL no rotor is mounted on the trunk (expected some)\n";
+      ok = false;
+    }
+    if (settings.expect_warnings >= 0 && static_cast<int>(dump.warnings.size()) != settings.expect_warnings) {
+      out << "  FAIL geardyn warned " << dump.warnings.size() << " times, expected " << settings.expect_warnings << "\n";
+      ok = false;
+    }
     for (const std::string& warning : dump.warnings) out << "  geardyn warning: " << warning << "\n";
     result.details = out.str();
 
     std::ostringstream line;
-    line << dump.names.size() << " joints, " << armature_count << " armature, " << dump.warnings.size()
-         << " warnings; max rel " << scientific(norotor.max_relative) << " / " << scientific(rigid.max_relative)
-         << " / " << scientific(approximate.max_relative);
+    line << dump.joints.size() << " joints, nv " << nv << ", " << armature_count << " rotors, " << dump.warnings.size()
+         << " warnings, " << checks.list().size() << " checks; worst rel " << scientific(worst) << " (" << worst_label
+         << ")";
     result.summary = line.str();
     result.outcome = ok ? Outcome::Pass : Outcome::Fail;
-    if (!ok) result.message = "torques differ from Pinocchio's beyond the tolerance";
+    if (!ok) result.message = "geardyn differs from Pinocchio beyond the tolerance";
   } catch (const std::exception& e) {
     result.outcome = Outcome::Fail;
     result.message = e.what();
@@ -451,7 +671,8 @@ int runCorpus(const std::vector<Case>& cases, const std::string& root, const std
   std::cout << std::left;
   for (const Case& c : cases) {
     const std::string name = relativeTo(c.urdf, root);
-    const std::string srdf = c.srdf.empty() ? "" : " + " + relativeTo(c.srdf, root);
+    const bool with_rotor_parameters = !c.srdf.empty() && !settings.synthetic_rotors;  // see compareCase
+    const std::string srdf = with_rotor_parameters ? " + " + relativeTo(c.srdf, root) : "";
     const Result r = compareCase(c, settings);
     switch (r.outcome) {
       case Outcome::PinocchioRefuses:
@@ -463,7 +684,7 @@ int runCorpus(const std::vector<Case>& cases, const std::string& root, const std
         ++pinocchio_loads;
         ++geardyn_loads;
         ++passes;
-        if (!c.srdf.empty()) ++with_srdf;
+        if (with_rotor_parameters) ++with_srdf;
         std::cout << "  ok    " << name << srdf << ": " << r.summary << "\n";
         break;
       case Outcome::Fail:
@@ -475,7 +696,9 @@ int runCorpus(const std::vector<Case>& cases, const std::string& root, const std
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "\n" << label << " (" << root << "): " << cases.size() << " URDF files\n"
+  std::cout << "\n" << label << " (" << root << "): " << cases.size() << " URDF files"
+            << (settings.floating_base ? ", each with a free-flyer root" : "")
+            << (settings.synthetic_rotors ? ", random rotors on every joint" : "") << "\n"
             << "  Pinocchio " << PINOCCHIO_VERSION << " loads " << pinocchio_loads << ", refuses " << refused.size();
   for (const std::string& name : refused) std::cout << " " << name;
   std::cout << "\n  geardyn loads " << geardyn_loads << " of the " << pinocchio_loads << " that Pinocchio loads ("
@@ -519,8 +742,14 @@ int main(int argc, char** argv) {
     else if (arg == "--samples") settings.samples = std::stoi(value());
     else if (arg == "--seed") settings.seed = static_cast<unsigned>(std::stoul(value()));
     else if (arg == "--tolerance") settings.tolerance = std::stod(value());
+    else if (arg == "--floating-base") settings.floating_base = true;
+    else if (arg == "--synthetic-rotors") settings.synthetic_rotors = true;
+    else if (arg == "--full") settings.full = true;
+    else if (arg == "--frames") settings.frame_samples = std::stoi(value());
     else if (arg == "--expect-coupling") settings.expect_coupling = true;
     else if (arg == "--expect-armature") settings.expect_armature = std::stoi(value());
+    else if (arg == "--expect-warnings") settings.expect_warnings = std::stoi(value());
+    else if (arg == "--expect-trunk-rotors") settings.expect_trunk_rotors = true;
     else {
       std::cerr << "unknown argument " << arg << "\n";
       return 2;
@@ -528,8 +757,9 @@ int main(int argc, char** argv) {
   }
   if (settings.dump.empty() || single.urdf.empty() == corpus.empty()) {
     std::cerr << "usage: geardyn-pinocchio-compare --dump <geardyn-pinocchio-dump> (--urdf <file> [--srdf <file>] | "
-                 "--corpus <list> [--root DIR] [--label TEXT]) [--samples N] [--seed S] [--tolerance T] "
-                 "[--expect-coupling] [--expect-armature N]\n";
+                 "--corpus <list> [--root DIR] [--label TEXT]) [--floating-base] [--synthetic-rotors] [--full] "
+                 "[--frames N] [--samples N] [--seed S] [--tolerance T] [--expect-coupling] [--expect-armature N] "
+                 "[--expect-warnings N] [--expect-trunk-rotors]\n";
     return 2;
   }
 
@@ -542,7 +772,9 @@ int main(int argc, char** argv) {
     }
   }
   const Result r = compareCase(single, settings);
-  std::cout << single.urdf << (single.srdf.empty() ? "" : " + " + single.srdf) << "\n";
+  std::cout << single.urdf << (single.srdf.empty() ? "" : " + " + single.srdf)
+            << (settings.floating_base ? " (free-flyer root)" : "")
+            << (settings.synthetic_rotors ? " (random rotors on every joint)" : "") << "\n";
   if (r.outcome == Outcome::PinocchioRefuses) {
     std::cout << "  FAIL Pinocchio refuses it: " << r.message << "\n";
     return 1;

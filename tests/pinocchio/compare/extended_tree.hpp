@@ -1,0 +1,140 @@
+// geardyn's complete rotor model as a Pinocchio model: the "extended tree", in which every
+// rotor is a body of its own on a revolute joint of its own (Pinocchio only, header-only:
+// it depends on no geardyn header and builds with the precompiled or the header-only
+// Pinocchio alike).
+//
+// A rotor driving joint j sits on its mount link M, its centre c and spin axis z in M's
+// frame; relative to M it turns about z at θ̇_r = k_r q̇_j. In the extended tree it is a
+// joint RZ, child of the joint that moves M (the universe for link 0), placed at c with
+// its z along z, carrying the rotor's rigid body: its mass at c and diag(I_t, I_t, I_m).
+// A rotor whose rigid body is already in M's inertial (geardyn's
+// Rotor::rigid_body_in_mount_inertial: mass and I_t zero) carries I_m z zᵀ alone, and M
+// gives that back (its inertia minus I_m z zᵀ, massless, so about any point): the locked
+// rotor is then counted once, in M, and its spin once, in its own body.
+//
+// The constraint θ_r = k_r q_j is holonomic and linear, q̇_ext = P q̇ with P (nv_ext × nv)
+// the identity on the model's own velocities and k_r on each rotor's row, so the reduced
+// dynamics are τ = Pᵀ rnea_ext(q_ext, P q̇, P q̈), M = Pᵀ M_ext P, h = Pᵀ h_ext: geardyn's
+// RotorModel::Complete. The tree is rebuilt depth first (each link's child joints with
+// their subtrees, then its rotors), so that crba and aba, which need every subtree to be
+// one range of velocity indices, hold on it as rnea does. The same construction as
+// bench/pinocchio_peer.cpp's ExtendedTree, which starts from the benchmark's own
+// description rather than from a parsed pinocchio::Model (and places the rotor frame with
+// Quaternion::FromTwoVectors, see frameAlong).
+#pragma once
+
+#include <pinocchio/multibody/data.hpp>
+#include <pinocchio/multibody/model.hpp>
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace geardyn_pinocchio {
+
+struct RotorBody {
+  pinocchio::JointIndex driven = 0;  // the joint it drives, in the base model (one velocity)
+  pinocchio::JointIndex mount = 0;   // the joint moving its mount link, in the base model (0: universe)
+  double gear_ratio = 1;             // k_r
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in the mount joint's frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // unit, in the mount joint's frame
+  double mass = 0, axial_inertia = 0, transverse_inertia = 0;
+  bool in_mount_inertial = false;
+};
+
+struct ExtendedTree {
+  pinocchio::Model model;
+  std::vector<pinocchio::JointIndex> joint;  // base joint j is model joint joint[j]
+  std::vector<pinocchio::JointIndex> rotor;  // rotor k is model joint rotor[k]
+  Eigen::MatrixXd P;                         // model.nv × base.nv: v_ext = P v
+
+  // q_ext for the base model's q: each joint's coordinates as they are, each rotor at
+  // k_r times its joint's angle (or displacement). Only the rotors' velocities matter to
+  // the dynamics (an axisymmetric body's pose about its axis does not), but the angle is
+  // kept consistent with θ_r = k_r q_j all the same.
+  Eigen::VectorXd configuration(const pinocchio::Model& base, const std::vector<RotorBody>& rotors,
+                                const Eigen::VectorXd& q) const {
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(model.nq);
+    for (pinocchio::JointIndex j = 1; j < base.joints.size(); ++j) {
+      out.segment(model.idx_qs[joint[j]], base.nqs[j]) = q.segment(base.idx_qs[j], base.nqs[j]);
+    }
+    for (size_t k = 0; k < rotors.size(); ++k) {
+      const pinocchio::JointIndex j = rotors[k].driven;
+      const int iq = base.idx_qs[j];
+      const double angle = base.nqs[j] == 2 ? std::atan2(q[iq + 1], q[iq]) : q[iq];
+      out[model.idx_qs[rotor[k]]] = rotors[k].gear_ratio * angle;
+    }
+    return out;
+  }
+};
+
+// A rotation whose z column is the unit vector z, orthonormal to round-off for every z
+// (Eigen's Quaternion::FromTwoVectors loses digits as z nears −e_z: 1 + cos θ cancels).
+inline Eigen::Matrix3d frameAlong(const Eigen::Vector3d& z) {
+  Eigen::Index k = 0;
+  z.cwiseAbs().minCoeff(&k);  // the coordinate axis least aligned with z
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::Unit(k)).normalized();
+  Eigen::Matrix3d frame;
+  frame << x, z.cross(x), z;
+  return frame;
+}
+
+inline ExtendedTree extendTree(const pinocchio::Model& base, const std::vector<RotorBody>& rotors) {
+  ExtendedTree out;
+  pinocchio::Model& ext = out.model;
+  ext.name = base.name + "_extended";
+  ext.gravity = base.gravity;
+  ext.inertias[0] = base.inertias[0];
+  const size_t njoints = base.joints.size();
+  std::vector<std::vector<pinocchio::JointIndex>> children(njoints);
+  for (pinocchio::JointIndex j = 1; j < njoints; ++j) children[base.parents[j]].push_back(j);
+  std::vector<std::vector<size_t>> mounted(njoints);
+  for (size_t k = 0; k < rotors.size(); ++k) {
+    const RotorBody& r = rotors[k];
+    if (r.mount >= njoints || r.driven == 0 || r.driven >= njoints || base.nvs[r.driven] != 1) {
+      throw std::invalid_argument("extendTree: rotor " + std::to_string(k) + " has a bad mount or driven joint");
+    }
+    mounted[r.mount].push_back(k);
+  }
+  out.joint.assign(njoints, 0);
+  out.rotor.assign(rotors.size(), 0);
+
+  // Depth first from the universe: a joint's child joints with their subtrees, then the
+  // rotors on the link it moves.
+  std::function<void(pinocchio::JointIndex)> visit = [&](pinocchio::JointIndex j) {
+    for (pinocchio::JointIndex c : children[j]) {
+      const pinocchio::JointIndex id = ext.addJoint(out.joint[j], base.joints[c], base.jointPlacements[c], base.names[c]);
+      ext.inertias[id] = base.inertias[c];
+      out.joint[c] = id;
+      visit(c);
+    }
+    for (size_t k : mounted[j]) {
+      const RotorBody& r = rotors[k];
+      const pinocchio::JointIndex id = ext.addJoint(out.joint[j], pinocchio::JointModelRZ(), pinocchio::SE3(frameAlong(r.axis), r.center),
+                                                    "rotor_" + std::to_string(k) + "_" + base.names[r.driven]);
+      const Eigen::Vector3d spin(r.in_mount_inertial ? 0.0 : r.transverse_inertia,
+                                 r.in_mount_inertial ? 0.0 : r.transverse_inertia, r.axial_inertia);
+      ext.inertias[id] = pinocchio::Inertia(r.in_mount_inertial ? 0.0 : r.mass, Eigen::Vector3d::Zero(),
+                                            Eigen::Matrix3d(spin.asDiagonal()));
+      if (r.in_mount_inertial) {
+        const Eigen::Matrix3d given_back = -r.axial_inertia * r.axis * r.axis.transpose();
+        ext.inertias[out.joint[j]] = ext.inertias[out.joint[j]] + pinocchio::Inertia(0.0, r.center, given_back);
+      }
+      out.rotor[k] = id;
+    }
+  };
+  visit(0);
+
+  out.P = Eigen::MatrixXd::Zero(ext.nv, base.nv);
+  for (pinocchio::JointIndex j = 1; j < njoints; ++j) {
+    for (int k = 0; k < base.nvs[j]; ++k) out.P(ext.idx_vs[out.joint[j]] + k, base.idx_vs[j] + k) = 1;
+  }
+  for (size_t k = 0; k < rotors.size(); ++k) {
+    out.P(ext.idx_vs[out.rotor[k]], base.idx_vs[rotors[k].driven]) = rotors[k].gear_ratio;
+  }
+  return out;
+}
+
+}  // namespace geardyn_pinocchio
