@@ -65,7 +65,7 @@ struct RobotDescription {
   int nv() const { return static_cast<int>(joints.size()); }
   /// A serial chain: joint i's parent is link i-1 (what KDL's Chain can hold).
   bool isChain() const {
-    for (int i = 1; i <= jointCount(); ++i) {
+    for (int i = 1; i <= nv(); ++i) {
       if (joints[i - 1].parent != i - 1) return false;
     }
     return true;

@@ -36,7 +36,7 @@ KDL::Chain buildChain(const RobotDescription& robot, PeerModel kind) {
   if (!robot.isChain()) throw std::invalid_argument("kdl_peer: " + robot.name + " is not a chain");
   const Eigen::VectorXd armature = robot.armature();
   KDL::Chain chain;
-  for (int i = 1; i <= robot.jointCount(); ++i) {
+  for (int i = 1; i <= robot.nv(); ++i) {
     const Joint& j = robot.joints[i - 1];
     const double joint_inertia = kind == PeerModel::Armature ? armature[i - 1] : 0.0;
     const KDL::Joint joint(j.name, vector(j.translation), vector(j.rotation * j.axis),
