@@ -38,7 +38,8 @@ Run: python3 examples/data/make_mini_cheetah_trajectory.py
 import math
 import os
 import sys
-import xml.etree.ElementTree as ET
+
+from trajectory_csv import limit_violation, moving_joints, write_csv
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 URDF = os.path.join(HERE, os.pardir, "models", "mini_cheetah.urdf")
@@ -177,18 +178,6 @@ def check(condition, message):
         sys.exit("make_mini_cheetah_trajectory: " + message)
 
 
-def moving_joints(urdf_path):
-    """Names and limits (lower, upper, velocity) of the moving joints, in document order."""
-    joints = []
-    for joint in ET.parse(urdf_path).getroot().iter("joint"):
-        if joint.get("type") == "fixed" or joint.find("parent") is None:
-            continue  # fixed joints; <joint name=...> references inside <transmission>
-        limit = joint.find("limit")
-        joints.append((joint.get("name"), float(limit.get("lower")), float(limit.get("upper")),
-                       float(limit.get("velocity"))))
-    return joints
-
-
 def verify(t, h=1e-5, tol=1e-6):
     """Exact derivatives against central finite differences at time t."""
     p0, q0, R0, v0, w0, al0, aa0 = base_state(t)
@@ -227,17 +216,13 @@ def main():
         verify(t)
         p, quat, _, v, w, a_lin, a_ang = base_state(t)
         values = [signal(t) for _, signal in JOINTS]
-        for (name, lower, upper, velocity), (q, dq, _) in zip(joints, values):
-            check(lower <= q <= upper and abs(dq) <= velocity,
-                  f"joint {name} leaves its limits at t = {t}: q = {q}, dq = {dq}")
+        for joint, (q, dq, _) in zip(joints, values):
+            violation = limit_violation(joint, q, dq, t)
+            check(violation is None, str(violation))
         rows.append([t] + p + list(quat) + [x[0] for x in values]
                     + v + w + [x[1] for x in values]
                     + a_lin + a_ang + [x[2] for x in values])
-    with open(OUT, "w", newline="\n") as out:
-        out.write(",".join(header) + "\n")
-        for row in rows:
-            out.write(",".join(repr(float(x) + 0.0) for x in row) + "\n")  # + 0.0: no "-0.0"
-    print(f"wrote {os.path.relpath(OUT)}: {len(rows)} rows, {len(header)} columns")
+    write_csv(OUT, header, rows)
 
 
 if __name__ == "__main__":

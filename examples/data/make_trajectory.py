@@ -15,7 +15,8 @@ Run: python3 examples/data/make_trajectory.py
 import math
 import os
 import sys
-import xml.etree.ElementTree as ET
+
+from trajectory_csv import limit_violation, moving_joints, write_csv
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 MODELS = os.path.join(HERE, os.pardir, "models")
@@ -41,20 +42,6 @@ TRAJECTORIES = {
 }
 
 
-def moving_joints(urdf_path):
-    """Names and limits (lower, upper, velocity) of the moving joints, in document order."""
-    joints = []
-    for joint in ET.parse(urdf_path).getroot().iter("joint"):
-        if joint.get("type") == "fixed" or joint.find("parent") is None:
-            continue  # fixed joints; <joint name=...> references inside <transmission>
-        limit = joint.find("limit")
-        lower = float(limit.get("lower", "-inf"))
-        upper = float(limit.get("upper", "inf"))
-        velocity = float(limit.get("velocity", "inf"))
-        joints.append((joint.get("name"), lower, upper, velocity))
-    return joints
-
-
 def sample(c, amplitude, w, phi, t):
     phase = w * t + phi
     return (c + amplitude * math.sin(phase),
@@ -73,16 +60,12 @@ def write(model):
     for k in range(SAMPLES):
         t = k / RATE
         values = [sample(c, a, w, phi, t) for _, c, a, w, phi in params]
-        for (name, lower, upper, velocity), (q, dq, _) in zip(joints, values):
-            if not (lower <= q <= upper) or abs(dq) > velocity:
-                sys.exit(f"{model}: joint {name} leaves its limits at t = {t}: q = {q}, dq = {dq}")
+        for joint, (q, dq, _) in zip(joints, values):
+            violation = limit_violation(joint, q, dq, t)
+            if violation:
+                sys.exit(f"{model}: {violation}")
         rows.append([t] + [v[kind] for kind in range(3) for v in values])
-    path = os.path.join(HERE, model + ".csv")
-    with open(path, "w", newline="\n") as out:
-        out.write(",".join(header) + "\n")
-        for row in rows:
-            out.write(",".join(repr(float(x) + 0.0) for x in row) + "\n")  # + 0.0: no "-0.0"
-    print(f"wrote {os.path.relpath(path)}: {len(rows)} rows, {len(header)} columns")
+    write_csv(os.path.join(HERE, model + ".csv"), header, rows)
 
 
 if __name__ == "__main__":
