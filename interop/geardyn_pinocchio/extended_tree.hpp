@@ -1,7 +1,9 @@
 // geardyn's complete rotor model as a Pinocchio model: the "extended tree", in which every
 // rotor is a body of its own on a revolute joint of its own (Pinocchio only, header-only:
 // it depends on no geardyn header and builds with the precompiled or the header-only
-// Pinocchio alike).
+// Pinocchio alike). Shared by the Pinocchio cross-check (tests/pinocchio/compare/, from a
+// parsed pinocchio::Model) and geardyn-bench (bench/pinocchio_peer.cpp, from the
+// benchmark's own description), each of which puts interop/ on its include path.
 //
 // A rotor driving joint j sits on its mount link M, its centre c and spin axis z in M's
 // frame; relative to M it turns about z at θ̇_r = k_r q̇_j. In the extended tree it is a
@@ -17,10 +19,9 @@
 // dynamics are τ = Pᵀ rnea_ext(q_ext, P q̇, P q̈), M = Pᵀ M_ext P, h = Pᵀ h_ext: geardyn's
 // RotorModel::Complete. The tree is rebuilt depth first (each link's child joints with
 // their subtrees, then its rotors), so that crba and aba, which need every subtree to be
-// one range of velocity indices, hold on it as rnea does. The same construction as
-// bench/pinocchio_peer.cpp's ExtendedTree, which starts from the benchmark's own
-// description rather than from a parsed pinocchio::Model (and places the rotor frame with
-// Quaternion::FromTwoVectors, see frameAlong).
+// one range of velocity indices, hold on it as rnea does. A free-flyer root is copied as
+// any joint (its 7 coordinates, its 6 velocities, identity in P); rotors on the trunk hang
+// on it.
 #pragma once
 
 #include <pinocchio/multibody/data.hpp>

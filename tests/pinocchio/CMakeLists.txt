@@ -10,7 +10,8 @@
 #   rotors removed          = Pinocchio on the URDF as parsed;
 #   Rigid                   = Pinocchio with each rotor's rigid body added to its mount's inertia;
 #   Approximate             = the same with armature k_r^2 I_m;
-#   Complete                = Pinocchio on the extended tree (compare/extended_tree.hpp: each
+#   Complete                = Pinocchio on the extended tree
+#                             (interop/geardyn_pinocchio/extended_tree.hpp: each
 #                             rotor a body of its own on a revolute joint about its spin axis
 #                             at its centre, at theta_r = k_r q_j; an already counted rotor
 #                             body, rigid_body_in_mount_inertial, spins as I_m z z^T alone and

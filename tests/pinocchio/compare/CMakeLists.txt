@@ -15,6 +15,8 @@ message(STATUS "Pinocchio ${pinocchio_VERSION} from ${pinocchio_DIR}, Eigen ${Ei
 # algorithms costs seconds apiece even with the wheel's precompiled instances.
 add_executable(geardyn-pinocchio-compare compare.cpp kinematics.cpp)
 target_compile_features(geardyn-pinocchio-compare PRIVATE cxx_std_17)
+# geardyn_pinocchio/extended_tree.hpp, shared with geardyn-bench.
+target_include_directories(geardyn-pinocchio-compare PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../../../interop")
 # parsers (urdf::buildModel) and default (rnea), both precompiled in the wheel.
 target_link_libraries(geardyn-pinocchio-compare PRIVATE pinocchio::pinocchio_parsers pinocchio::pinocchio_default)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

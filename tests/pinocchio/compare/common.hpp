@@ -3,7 +3,7 @@
 // building them, which instantiates much of Pinocchio, takes two cores).
 #pragma once
 
-#include "extended_tree.hpp"
+#include "geardyn_pinocchio/extended_tree.hpp"
 
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
