@@ -14,6 +14,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace geardyn {
 namespace detail {
@@ -31,6 +32,193 @@ Vector6<Scalar> inertiaTimesSubspace(const JointRecord<Scalar>& joint, const Mat
   }
   return I.template middleCols<3>(offset) * joint.axis;
 }
+
+/// The ports of the articulated-body algorithm (docs/aba.md, A12–A15): for each rotor on a
+/// link other than its joint's parent or the base, its joint's q̈ is an extra unknown
+/// carried along the tree path between the joint and the mount, with blocks K (6 × r),
+/// L (r × r) and b (r) for the r ports open at each link, until the two ends meet. Each
+/// step is one call here, a no-op when the model has no port or the rotor model is not
+/// Complete; the three passes of articulatedBodies call them at the places the plain
+/// algorithm would touch the link.
+template <class Scalar> class Ports {
+ public:
+  Ports(const Model<Scalar>& model, typename Data<Scalar>::AbaWorkspace& workspace, VectorX<Scalar>& ddq,
+        bool complete)
+      : joints_(model.jointRecords()), w_(workspace), ddq_(ddq), active_(complete && !workspace.port_joint.empty()) {}
+
+  bool active() const { return active_; }
+
+  /// Link `link`'s port blocks set to zero (pass 1; the base before pass 2).
+  void clear(int link) {
+    if (!active_) return;
+    coupling(link).setZero();
+    inertia(link).setZero();
+    bias(link).setZero();
+  }
+
+  /// (A12) Rotor j carried by link i off its joint's parent: its spin couples q̈_j to link
+  /// i's angular acceleration through port j, [0; k_j I_m,j z_j] in K.
+  void addSpin(int link, const RotorRecord<Scalar>& rotor) {
+    if (!active_ || w_.joint_port[rotor.joint] < 0) return;
+    coupling(link).col(w_.mount_slot[rotor.joint]).template tail<3>() += rotor.spin_inertia * rotor.axis;
+  }
+
+  /// (A14) Rotor i's mount lies in i's subtree: its port is reduced with joint i, along the
+  /// extended subspace [S; 1].
+  void addOwnPort(int i, const Vector6<Scalar>& S, Vector6<Scalar>& U, Scalar& D, Scalar& u) {
+    const int own = ownSlot(i);
+    if (own < 0) return;
+    const auto K = coupling(i);
+    D += Scalar(2) * S.dot(K.col(own)) + inertia(i)(own, own);
+    U += K.col(own);
+    u -= bias(i)[own];
+  }
+
+  /// Joint i's row in each other port open at link i: U_h = K_hᵀ S (+ L_h,own).
+  void setJointRows(int i, const Vector6<Scalar>& S) {
+    const int own = ownSlot(i);
+    const auto K = coupling(i);
+    const auto L = inertia(i);
+    for (int h = 0; h < count(i); ++h) {
+      if (carried(i, h)) w_.port_U[first(i) + h] = K.col(h).dot(S) + (own >= 0 ? L(h, own) : Scalar(0));
+    }
+  }
+
+  /// Whether joint i's q̈ becomes a port of its parent (A15) instead of being reduced.
+  bool opens(int i) const { return active_ && w_.new_slot[i] >= 0; }
+
+  /// (A10) The ports' part of reducing joint i: K_h −= U D⁻¹ U_h, b_h += U_h D⁻¹ u,
+  /// L_hg −= U_h D⁻¹ U_g.
+  void reduce(int i, const Vector6<Scalar>& U_over_D, const Scalar& u, const Scalar& D_inverse) {
+    auto K = coupling(i);
+    auto L = inertia(i);
+    auto b = bias(i);
+    for (int h = 0; h < count(i); ++h) {
+      if (!carried(i, h)) continue;
+      const Scalar Uh = w_.port_U[first(i) + h];
+      K.col(h) -= U_over_D * Uh;
+      b[h] += Uh * u * D_inverse;
+      for (int g = 0; g < count(i); ++g) {
+        if (carried(i, g)) L(h, g) -= Uh * w_.port_U[first(i) + g] * D_inverse;
+      }
+    }
+  }
+
+  /// Folds link i's velocity-product acceleration c_i into the ports' bias: b_h += K_hᵀ c.
+  void foldBias(int i, const Vector6<Scalar>& c) {
+    const auto K = coupling(i);
+    auto b = bias(i);
+    for (int h = 0; h < count(i); ++h) {
+      if (carried(i, h)) b[h] += K.col(h).dot(c);
+    }
+  }
+
+  /// Carries link i's open ports to its parent's blocks (A10) and, when joint i opens a port
+  /// (A15: rotor i's mount lies outside i's subtree), adds it there with the row of joint
+  /// i's equation: [I^A S; U_h; D], −u + Uᵀc.
+  void carryToParent(int i, int parent, const Matrix3<Scalar>& R, const Vector3<Scalar>& t, const Vector6<Scalar>& U,
+                     const Vector6<Scalar>& c, const Scalar& u, const Scalar& D) {
+    if (!active_) return;
+    const auto K = coupling(i);
+    const auto L = inertia(i);
+    const auto b = bias(i);
+    auto Kp = coupling(parent);
+    auto Lp = inertia(parent);
+    auto bp = bias(parent);
+    for (int h = 0; h < count(i); ++h) {
+      const int ph = w_.slot_in_parent[first(i) + h];
+      if (ph < 0) continue;
+      Kp.col(ph) += spatial::forceToParent(R, t, K.col(h));
+      bp[ph] += b[h];
+      for (int g = 0; g < count(i); ++g) {
+        const int pg = w_.slot_in_parent[first(i) + g];
+        if (pg >= 0) Lp(ph, pg) += L(h, g);
+      }
+    }
+    if (!opens(i)) return;
+    const int ns = w_.new_slot[i];
+    Kp.col(ns) += spatial::forceToParent(R, t, U);
+    bp[ns] += U.dot(c) - u;
+    Lp(ns, ns) += D;
+    for (int h = 0; h < count(i); ++h) {
+      const int ph = w_.slot_in_parent[first(i) + h];
+      if (ph < 0) continue;
+      Lp(ns, ph) += w_.port_U[first(i) + h];
+      Lp(ph, ns) += w_.port_U[first(i) + h];
+    }
+  }
+
+  /// (A13) At the link where a port's two ends meet, its equation holds in full: its q̈ is
+  /// eliminated from the link's articulated inertia and bias force (pass 2) ...
+  void close(int link, Matrix6<Scalar>& articulated_inertia, Vector6<Scalar>& bias_force) {
+    if (!active_) return;
+    auto K = coupling(link);
+    auto L = inertia(link);
+    auto b = bias(link);
+    const int r = count(link);
+    for (int k = 0; k < r; ++k) {
+      if (!closesHere(link, k)) continue;
+      const Scalar pivot = L(k, k);
+      for (int h = 0; h < r; ++h) {
+        if (h == k || goneBefore(link, h, k)) continue;
+        const Scalar ratio = L(h, k) / pivot;
+        for (int g = 0; g < r; ++g) {
+          if (g != k && !goneBefore(link, g, k)) L(h, g) -= ratio * L(k, g);
+        }
+        K.col(h) -= ratio * K.col(k);
+        b[h] -= ratio * b[k];
+      }
+      articulated_inertia -= K.col(k) * (K.col(k).transpose() / pivot);
+      bias_force -= K.col(k) * (b[k] / pivot);
+    }
+  }
+
+  /// ... and solved, once the link's acceleration a is known (pass 3).
+  void solve(int link, const Vector6<Scalar>& a) {
+    if (!active_) return;
+    const auto K = coupling(link);
+    const auto L = inertia(link);
+    const auto b = bias(link);
+    for (int k = count(link) - 1; k >= 0; --k) {
+      if (!closesHere(link, k)) continue;
+      Scalar residual = b[k] + K.col(k).dot(a);
+      for (int h = 0; h < count(link); ++h) {
+        if (h != k && !goneBefore(link, h, k)) residual += L(k, h) * acceleration(first(link) + h);
+      }
+      ddq_[joints_[w_.port_joint[w_.ports[first(link) + k]]].idx_v] = -residual / L(k, k);
+    }
+  }
+
+  /// Σ_h U_h q̈_h over the ports open at link i that go on to its parent (pass 3, A11).
+  Scalar jointRowsTimesAccelerations(int i) const {
+    Scalar sum(0);
+    for (int h = 0; h < count(i); ++h) {
+      if (carried(i, h)) sum += w_.port_U[first(i) + h] * acceleration(first(i) + h);
+    }
+    return sum;
+  }
+
+ private:
+  int first(int link) const { return w_.ports_begin[link]; }
+  int count(int link) const { return active_ ? w_.ports_begin[link + 1] - w_.ports_begin[link] : 0; }
+  int ownSlot(int i) const { return active_ ? w_.own_slot[i] : -1; }
+  bool carried(int link, int h) const { return w_.slot_in_parent[first(link) + h] >= 0; }
+  bool closesHere(int link, int k) const { return w_.closes_here[first(link) + k]; }
+  // While the ports closing at a link are eliminated in slot order, slot h is gone when k
+  // comes if it closes there too and precedes k.
+  bool goneBefore(int link, int h, int k) const { return h < k && closesHere(link, h); }
+  Scalar acceleration(int slot) const { return ddq_[joints_[w_.port_joint[w_.ports[slot]]].idx_v]; }
+  auto coupling(int link) { return w_.port_coupling.middleCols(first(link), count(link)); }
+  auto inertia(int link) {
+    return Eigen::Map<MatrixX<Scalar>>(w_.port_inertia.data() + w_.square_begin[link], count(link), count(link));
+  }
+  auto bias(int link) { return w_.port_bias.segment(first(link), count(link)); }
+
+  const std::vector<JointRecord<Scalar>>& joints_;
+  typename Data<Scalar>::AbaWorkspace& w_;
+  VectorX<Scalar>& ddq_;
+  bool active_;
+};
 
 }  // namespace articulated
 
@@ -55,60 +243,10 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
     }
   }
   const bool complete = rotor_model == RotorModel::Complete;
-  // Ports (A12–A15) exist only for the spin coupling of rotors on a link other than
-  // their joint's parent or the base; in the other modes every link has none.
-  const bool ports = complete && !w.port_joint.empty();
   VectorX<Scalar>& ddq = data.ddq;
-
-  // The port blocks of link i's articulated body: K (6 × r), L (r × r), b (r).
-  const auto portCount = [&](int link) { return ports ? w.ports_begin[link + 1] - w.ports_begin[link] : 0; };
-  const auto coupling = [&](int link) { return w.port_coupling.middleCols(w.ports_begin[link], portCount(link)); };
-  const auto portInertia = [&](int link) {
-    return Eigen::Map<MatrixX<Scalar>>(w.port_inertia.data() + w.square_begin[link], portCount(link), portCount(link));
-  };
-  const auto portBias = [&](int link) { return w.port_bias.segment(w.ports_begin[link], portCount(link)); };
-  const auto portAcceleration = [&](int slot) -> Scalar { return ddq[joints[w.port_joint[w.ports[slot]]].idx_v]; };
-  // While the ports closing at a link are eliminated in slot order, slot h is gone
-  // when k comes if it closes there too and precedes k.
-  const auto goneBefore = [&](int link, int h, int k) { return h < k && w.closes_here[w.ports_begin[link] + h]; };
-
-  // (A13) At the link where a port's two ends meet, its equation holds in full:
-  // eliminate its q̈ from the articulated body (pass 2), and solve it (pass 3).
-  const auto closePorts = [&](int link) {
-    const int r = portCount(link);
-    auto K = coupling(link);
-    auto L = portInertia(link);
-    auto b = portBias(link);
-    for (int k = 0; k < r; ++k) {
-      if (!w.closes_here[w.ports_begin[link] + k]) continue;
-      const Scalar pivot = L(k, k);
-      for (int h = 0; h < r; ++h) {
-        if (h == k || goneBefore(link, h, k)) continue;
-        const Scalar ratio = L(h, k) / pivot;
-        for (int g = 0; g < r; ++g) {
-          if (g != k && !goneBefore(link, g, k)) L(h, g) -= ratio * L(k, g);
-        }
-        K.col(h) -= ratio * K.col(k);
-        b[h] -= ratio * b[k];
-      }
-      w.inertia[link] -= K.col(k) * (K.col(k).transpose() / pivot);
-      w.bias_force[link] -= K.col(k) * (b[k] / pivot);
-    }
-  };
-  const auto solvePorts = [&](int link) {
-    const int r = portCount(link);
-    const auto K = coupling(link);
-    const auto L = portInertia(link);
-    const auto b = portBias(link);
-    for (int k = r - 1; k >= 0; --k) {
-      if (!w.closes_here[w.ports_begin[link] + k]) continue;
-      Scalar residual = b[k] + K.col(k).dot(w.acceleration[link]);
-      for (int h = 0; h < r; ++h) {
-        if (h != k && !goneBefore(link, h, k)) residual += L(k, h) * portAcceleration(w.ports_begin[link] + h);
-      }
-      ddq[joints[w.port_joint[w.ports[w.ports_begin[link] + k]]].idx_v] = -residual / L(k, k);
-    }
-  };
+  // Ports exist only for the spin coupling of rotors on a link other than their joint's
+  // parent or the base (A12–A15).
+  articulated::Ports<Scalar> ports(model, w, ddq, complete);
 
   // The base (the world, with a floating base): at rest, gravity entering as its
   // acceleration a_0 = [−g_0; 0].
@@ -117,69 +255,46 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
   w.acceleration[0].template head<3>() = -model.gravity();
   w.inertia[0].setZero();
   w.bias_force[0].setZero();
-  if (ports) {
-    coupling(0).setZero();
-    portInertia(0).setZero();
-    portBias(0).setZero();
-  }
+  ports.clear(0);
 
   // ---- Pass 1, forward, i = 1..n: velocities v_i, velocity-product accelerations c_i,
   // each augmented link's rigid inertia I_i and bias force p_i (A6–A8).
   placeLinks(model, data, q, kLocal);
   for (int i = 1; i <= n; ++i) {
     const JointRecord<Scalar>& joint = joints[i];
-    const Matrix3<Scalar>& R = data.rotation[i];
-    const Vector3<Scalar>& r = data.translation[i];
-
     // The joint's own motion S q̇_i: the whole twist for a free-flyer (S = 1).
     const Vector6<Scalar> joint_motion = joint.type == JointType::FreeFlyer
                                              ? Vector6<Scalar>(dq.template segment<6>(joint.idx_v))
                                              : Vector6<Scalar>(localMotion(joint) * dq[joint.idx_v]);
     Vector6<Scalar>& v = w.velocity[i];
-    v = spatial::motionToChild(R, r, w.velocity[joint.parent]) + joint_motion;  // (A6)
+    v = spatial::motionToChild(data.rotation[i], data.translation[i], w.velocity[joint.parent]) + joint_motion;  // (A6)
     w.bias_acceleration[i] = spatial::crossMotion<Scalar>(v, joint_motion);
 
     w.inertia[i] = joint.body.matrix();
     Vector6<Scalar>& p = w.bias_force[i];
     p = spatial::crossForce<Scalar>(v, joint.body * v);  // (A7)
-    if (ports) {
-      coupling(i).setZero();
-      portInertia(i).setZero();
-      portBias(i).setZero();
-    }
-    if (complete) {
-      for (int k = joint.carried_begin; k < joint.carried_end; ++k) {
-        const RotorRecord<Scalar>& rotor = rotors[k];
-        // The gyroscopic moment of rotor j spinning on link i: k_j I_m,j q̇_j ω_i × z_j (A8).
-        p.template tail<3>() += (rotor.spin_inertia * dq[rotor.idx_v]) * v.template tail<3>().cross(rotor.axis);
-        // Rotor j off its joint's parent: its spin couples q̈_j to link i's angular
-        // acceleration through port j, [0; k_j I_m,j z_j] in K (A12).
-        if (ports && w.joint_port[rotor.joint] >= 0) {
-          coupling(i).col(w.mount_slot[rotor.joint]).template tail<3>() += rotor.spin_inertia * rotor.axis;
-        }
-      }
+    ports.clear(i);
+    for (int k = joint.carried_begin; complete && k < joint.carried_end; ++k) {
+      // The gyroscopic moment of rotor j spinning on link i: k_j I_m,j q̇_j ω_i × z_j (A8).
+      p.template tail<3>() += (rotors[k].spin_inertia * dq[rotors[k].idx_v]) * v.template tail<3>().cross(rotors[k].axis);
+      ports.addSpin(i, rotors[k]);
     }
     if (external) p -= external->col(i - 1);
   }
 
   // ---- Pass 2, backward, i = n..1: articulated inertias I^A_i and bias forces p^A_i,
-  // with the port blocks K, L, b of the ports open at link i. Ports meeting at i close
-  // (A13); joint i is reduced (A9), together with its rotor's spin and with its own port
-  // if that came up from a mount below (A14); or its q̈ becomes a port (A15). What is left
+  // with the port blocks of the ports open at link i. Ports meeting at i close (A13);
+  // joint i is reduced (A9, A10), together with its rotor's spin and with its own port if
+  // that came up from a mount below (A14), or its q̈ becomes a port (A15). What is left
   // is carried to λ(i) (A10).
   for (int i = n; i >= 1; --i) {
     const JointRecord<Scalar>& joint = joints[i];
     const int parent = joint.parent;
-    if (ports) closePorts(i);
-    // A free-flyer, the root, is solved in pass 3 with the whole articulated body.
-    if (joint.type == JointType::FreeFlyer) continue;
-    const int r = portCount(i);
-    const int first = w.ports_begin[i];
-    auto K = coupling(i);
-    auto L = portInertia(i);
-    auto b = portBias(i);
     Matrix6<Scalar>& IA = w.inertia[i];
     Vector6<Scalar>& pA = w.bias_force[i];
+    ports.close(i, IA, pA);
+    // A free-flyer, the root, is solved in pass 3 with the whole articulated body.
+    if (joint.type == JointType::FreeFlyer) continue;
     const Vector6<Scalar>& c = w.bias_acceleration[i];
     const Vector6<Scalar> S = localMotion(joint);
 
@@ -188,14 +303,7 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
     U = articulated::inertiaTimesSubspace(joint, IA);
     Scalar D = S.dot(U);
     Scalar u = Scalar(tau[joint.idx_v]) - S.dot(pA);
-    const int own = ports ? w.own_slot[i] : -1;
-    if (own >= 0) {
-      // (A14) Rotor i's mount lies in i's subtree: its port is reduced with joint i,
-      // along the extended subspace [S; 1].
-      D += Scalar(2) * S.dot(K.col(own)) + L(own, own);
-      U += K.col(own);
-      u -= b[own];
-    }
+    ports.addOwnPort(i, S, U, D, u);
     if (joint.rotor >= 0 && rotor_model != RotorModel::Rigid) {
       const RotorRecord<Scalar>& rotor = rotors[joint.rotor];
       D += rotor.reflected_inertia;  // k_i² I_m,i: the spin's own inertia
@@ -211,33 +319,17 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
     const Scalar D_inverse = Scalar(1) / D;
     w.D_inverse[i] = D_inverse;
     w.u[i] = u;
-    // The other ports' rows of joint i: U_h = K_hᵀ S (+ L_h,own).
-    for (int h = 0; h < r; ++h) {
-      if (w.slot_in_parent[first + h] < 0) continue;
-      w.port_U[first + h] = K.col(h).dot(S) + (own >= 0 ? L(h, own) : Scalar(0));
-    }
-
-    const bool opens = ports && w.new_slot[i] >= 0;
-    if (!opens) {
+    ports.setJointRows(i, S);
+    if (!ports.opens(i)) {
       // (A10) Reduce: I^a = I^A − U D⁻¹ Uᵀ, p^a = p^A + U D⁻¹ u, and likewise the ports.
       const Vector6<Scalar> U_over_D = U * D_inverse;
       IA -= U_over_D * U.transpose();
       pA += U_over_D * u;
-      for (int h = 0; h < r; ++h) {
-        if (w.slot_in_parent[first + h] < 0) continue;
-        const Scalar Uh = w.port_U[first + h];
-        K.col(h) -= U_over_D * Uh;
-        b[h] += Uh * u * D_inverse;
-        for (int g = 0; g < r; ++g) {
-          if (w.slot_in_parent[first + g] >= 0) L(h, g) -= Uh * w.port_U[first + g] * D_inverse;
-        }
-      }
+      ports.reduce(i, U_over_D, u, D_inverse);
     }
     // a_i = ⁱX_λ a_λ + c_i (+ S q̈_i): fold c_i into the bias terms.
     pA += IA * c;
-    for (int h = 0; h < r; ++h) {
-      if (w.slot_in_parent[first + h] >= 0) b[h] += K.col(h).dot(c);
-    }
+    ports.foldBias(i, c);
 
     // Carry the articulated body to λ(i)'s frame (A3, A10).
     const Matrix3<Scalar>& R = data.rotation[i];
@@ -246,42 +338,14 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
       spatial::addInertiaToParent(R, t, IA, w.inertia[parent]);
       w.bias_force[parent] += spatial::forceToParent(R, t, pA);
     }
-    if (ports) {
-      auto Kp = coupling(parent);
-      auto Lp = portInertia(parent);
-      auto bp = portBias(parent);
-      for (int h = 0; h < r; ++h) {
-        const int ph = w.slot_in_parent[first + h];
-        if (ph < 0) continue;
-        Kp.col(ph) += spatial::forceToParent(R, t, K.col(h));
-        bp[ph] += b[h];
-        for (int g = 0; g < r; ++g) {
-          const int pg = w.slot_in_parent[first + g];
-          if (pg >= 0) Lp(ph, pg) += L(h, g);
-        }
-      }
-      if (opens) {
-        // (A15) Rotor i's mount lies outside i's subtree: q̈_i stays an unknown, a new
-        // port of λ(i), with the row of joint i's equation: [I^A S; U_h; D], −u + Uᵀc.
-        const int ns = w.new_slot[i];
-        Kp.col(ns) += spatial::forceToParent(R, t, U);
-        bp[ns] += U.dot(c) - u;
-        Lp(ns, ns) += D;
-        for (int h = 0; h < r; ++h) {
-          const int ph = w.slot_in_parent[first + h];
-          if (ph < 0) continue;
-          Lp(ns, ph) += w.port_U[first + h];
-          Lp(ph, ns) += w.port_U[first + h];
-        }
-      }
-    }
+    ports.carryToParent(i, parent, R, t, U, c, u, D);
   }
-  if (ports) closePorts(0);  // ports whose ends lie on two branches from the base
+  ports.close(0, w.inertia[0], w.bias_force[0]);  // ports whose ends lie on two branches from the base
 
   // ---- Pass 3, forward, i = 1..n: accelerations (A11): a'_i = ⁱX_λ a_λ + c_i,
   // q̈_i = D_i⁻¹ (u_i − U_iᵀ a'_i − Σ_h U_h q̈_h), a_i = a'_i + S_i q̈_i; then the ports
   // closing at i (A13).
-  if (ports) solvePorts(0);
+  ports.solve(0, w.acceleration[0]);
   for (int i = 1; i <= n; ++i) {
     const JointRecord<Scalar>& joint = joints[i];
     Vector6<Scalar>& a = w.acceleration[i];
@@ -294,22 +358,14 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
                                                               w.bias_force[i]);
       ddq.template segment<6>(joint.idx_v) = total - a;
       a = total;
-      if (ports) solvePorts(i);
-      continue;
-    }
-    Scalar qdd;
-    if (ports && w.new_slot[i] >= 0) {
-      qdd = ddq[joint.idx_v];  // solved where its port closed, above
     } else {
-      Scalar rhs = w.u[i] - w.U[i].dot(a);
-      for (int h = w.ports_begin[i]; ports && h < w.ports_begin[i + 1]; ++h) {
-        if (w.slot_in_parent[h] >= 0) rhs -= w.port_U[h] * portAcceleration(h);
+      // A joint that opened a port was solved where the port closed, above.
+      if (!ports.opens(i)) {
+        ddq[joint.idx_v] = (w.u[i] - w.U[i].dot(a) - ports.jointRowsTimesAccelerations(i)) * w.D_inverse[i];
       }
-      qdd = rhs * w.D_inverse[i];
-      ddq[joint.idx_v] = qdd;
+      a += localMotion(joint) * ddq[joint.idx_v];
     }
-    a += localMotion(joint) * qdd;
-    if (ports) solvePorts(i);
+    ports.solve(i, a);
   }
   return ddq;
 }

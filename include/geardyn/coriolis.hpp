@@ -57,70 +57,20 @@ namespace coriolis {
 // true time derivative (Pinocchio's convention): C q̇ are still the velocity terms and
 // Ḃ − 2C is still skew-symmetric (docs/architecture.md).
 
-template <class Scalar> using SpatialVector = Eigen::Matrix<Scalar, 6, 1>;
-
-/// x × y for spatial motion vectors x = [ω; v_O], y = [y_ω; y_O].
-template <class Scalar, class X, class Y> SpatialVector<Scalar> crossMotion(const X& x, const Y& y) {
-  SpatialVector<Scalar> out;
-  out.template head<3>() = x.template head<3>().cross(y.template head<3>());
-  out.template tail<3>() =
-      x.template tail<3>().cross(y.template head<3>()) + x.template head<3>().cross(y.template tail<3>());
-  return out;
-}
-
-/// I y for the spatial inertia I of (mass m, first moment h, inertia Î_O), all about O.
-template <class Scalar, class Y>
-SpatialVector<Scalar> inertiaTimes(const Scalar& mass, const Vector3<Scalar>& first_moment,
-                                   const Matrix3<Scalar>& inertia, const Y& y) {
-  SpatialVector<Scalar> out;
-  out.template head<3>() = inertia * y.template head<3>() + first_moment.cross(y.template tail<3>());
-  out.template tail<3>() = mass * y.template tail<3>() - first_moment.cross(y.template head<3>());
-  return out;
-}
-
-}  // namespace coriolis
-}  // namespace detail
-
-/// The Coriolis and centrifugal matrix C(q, q̇) (the paper's H of eqs 16–17) of the chosen
-/// rotor model: C q̇ are the velocity terms of rnea (velocityTerms), and Ḃ − 2C is
-/// skew-symmetric. C is the one built from the Christoffel symbols of the first kind of
-/// B(q) (eq 17), rotor terms included exactly: the spin coupling k_r I_m z_mᵀ ω_M of eq 23
-/// (Complete), none beyond the locked rotor bodies (Approximate, whose k_r² I_m on B's
-/// diagonal is constant; Rigid). With a floating base, the trunk's velocities are its twist,
-/// and C is Pinocchio's: the same sum over the bodies, with the true J̇.
-///
-/// Method: the body-wise factorisation C = Σ_b J_bᵀ(I_b J̇_b + B(I_b, v_b) J_b) of
-/// Echeandia & Wensing (2021) over the augmented links (eqs 21, 27), computed with
-/// subtree composites in the world, plus each rotor's spin as a massless axial body
-/// (docs/coriolis.md). One forward and one backward loop, O(n·d) for a tree of depth d
-/// (O(n²) for a chain); no heap allocation for float and double.
-/// @param rotor_model which rotor dynamics to include (default: the complete model).
-/// @return data.coriolis (nv × nv), valid until the next call with this data.
-/// @throws std::invalid_argument if a size does not match the model, naming the argument.
-template <class Scalar, class Q, class V>
-const MatrixX<Scalar>& coriolisMatrix(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q,
-                                      const Eigen::MatrixBase<V>& dq,
-                                      RotorModel rotor_model = RotorModel::Complete) {
-  const int n = model.jointCount();
-  detail::checkData(model, data, "coriolisMatrix");
-  detail::checkConfiguration(model, q, "coriolisMatrix");
-  detail::checkVector<Scalar>(dq, model.nv(), "coriolisMatrix", "dq");
-
+/// Forward recursion, i = 1..n: the velocity of link i and Ṡ_i in the world; augmented link
+/// i's spatial inertia about O, its momenta and B_ωω (with the spin momentum of the rotors
+/// it carries, Complete); for a rotor on its joint's parent, the terms its joint's backward
+/// walk will add (½ s ω_M × z and s z).
+template <class Scalar, class V>
+void forwardPass(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<V>& dq, bool complete) {
   const auto& joints = model.jointRecords();
   const auto& rotors = model.rotorRecords();
   auto& work = data.coriolis_workspace;
   const Matrix6X<Scalar>& S = data.motion_subspace;
-  MatrixX<Scalar>& C = data.coriolis;
-  C.setZero();
   const Scalar half(0.5);
-  const bool complete = rotor_model == RotorModel::Complete;
-  detail::placeLinks(model, data, q, detail::kSubspaces);
   work.velocity.col(0).setZero();  // the base: fixed, at rest
-
-  // Forward recursion, i = 1..n: velocity of link i and Ṡ_i in the world; augmented link
-  // i's spatial inertia and B_ωω; the rows and columns of the rotors link i carries.
-  for (int i = 1; i <= n; ++i) {
-    const detail::JointRecord<Scalar>& joint = joints[i];
+  for (int i = 1; i <= model.jointCount(); ++i) {
+    const JointRecord<Scalar>& joint = joints[i];
     const int parent = joint.parent;
     const auto S_i = S.middleCols(joint.idx_v, joint.nv);
     work.velocity.col(i) = work.velocity.col(parent) + S_i * dq.segment(joint.idx_v, joint.nv);
@@ -132,8 +82,8 @@ const MatrixX<Scalar>& coriolisMatrix(const Model<Scalar>& model, Data<Scalar>& 
 
     // Rotor i on its joint's parent M (the paper's case, the default): the ancestors of M
     // are those that joint i's backward walk visits, so its row and column terms ride on
-    // that walk; keep ½ s ω_M × z and s z for it. Other mounts walk on their own, below.
-    const detail::RotorRecord<Scalar>* own = joint.rotor >= 0 ? &rotors[joint.rotor] : nullptr;
+    // that walk. Other mounts walk on their own (addOffParentSpin).
+    const RotorRecord<Scalar>* own = joint.rotor >= 0 ? &rotors[joint.rotor] : nullptr;
     if (complete && own && own->mount == parent && parent > 0) {
       const Vector3<Scalar> z = data.world[parent].rotation * own->axis;
       work.spin_moment.col(i) = (half * own->spin_inertia) * work.velocity.col(parent).template tail<3>().cross(z);
@@ -153,23 +103,8 @@ const MatrixX<Scalar>& coriolisMatrix(const Model<Scalar>& model, Data<Scalar>& 
     // spin momentum Σ s_j q̇_j z_j of the rotors carried (Complete).
     work.momentum.col(i) = omega.cross(h) + body.mass * v_origin;
     Vector3<Scalar> angular_momentum = body.rotational * omega + h.cross(v_origin);
-    if (complete) {
-      for (int k = joint.carried_begin; k < joint.carried_end; ++k) {
-        const detail::RotorRecord<Scalar>& rotor = rotors[k];
-        const Vector3<Scalar> z = pose.rotation * rotor.axis;
-        angular_momentum += (rotor.spin_inertia * dq[rotor.idx_v]) * z;
-        if (joints[rotor.joint].parent == i) continue;  // on the parent: folded into j's backward walk
-        // Rotor j's row and column over the columns a of the ancestors of its mount (link i
-        // first): C_aj += ½ s g·J_M,a and C_ja += ½ s g·J_M,a + s z·J̇_M,a, with g = ω_M × z.
-        const Vector3<Scalar> g = omega.cross(z);
-        for (int l = i; l > 0; l = joints[l].parent) {
-          for (int a = joints[l].idx_v; a < joints[l].idx_v + joints[l].nv; ++a) {
-            const Scalar along = half * rotor.spin_inertia * g.dot(S.col(a).template tail<3>());
-            C(a, rotor.idx_v) += along;
-            C(rotor.idx_v, a) += along + rotor.spin_inertia * z.dot(work.axis_rate.col(a).template tail<3>());
-          }
-        }
-      }
+    for (int k = joint.carried_begin; complete && k < joint.carried_end; ++k) {
+      angular_momentum += (rotors[k].spin_inertia * dq[rotors[k].idx_v]) * (pose.rotation * rotors[k].axis);
     }
 
     // B_ωω = ½ (W + Wᵀ − h v_Oᵀ − v_O hᵀ − n×) + (h·v_O) 1, W = ω× Î_O.
@@ -181,12 +116,42 @@ const MatrixX<Scalar>& coriolisMatrix(const Model<Scalar>& model, Data<Scalar>& 
     coupling *= half;
     coupling.diagonal().array() += h.dot(v_origin);
   }
+}
 
-  // Backward recursion, k = n..1: the composites of sub(k) are complete (the children have
-  // added theirs); fill the entries of k's columns with themselves and with its ancestors',
-  // then add the composites into the parent's.
-  for (int k = n; k >= 1; --k) {
-    const detail::JointRecord<Scalar>& joint = joints[k];
+/// The spin terms of each rotor j whose mount M is neither its joint's parent nor the base,
+/// over the columns a of M and of its ancestors: C_aj += ½ s g·J_M,a and
+/// C_ja += ½ s g·J_M,a + s z·J̇_M,a, with g = ω_M × z (world). O(depth) per rotor; reads the
+/// forward pass's velocities and Ṡ.
+template <class Scalar> void addOffParentSpin(const Model<Scalar>& model, Data<Scalar>& data) {
+  const auto& joints = model.jointRecords();
+  const auto& work = data.coriolis_workspace;
+  const Matrix6X<Scalar>& S = data.motion_subspace;
+  MatrixX<Scalar>& C = data.coriolis;
+  for (const RotorRecord<Scalar>& rotor : model.rotorRecords()) {
+    const int mount = rotor.mount;
+    if (mount == 0 || joints[rotor.joint].parent == mount) continue;
+    const Vector3<Scalar> z = data.world[mount].rotation * rotor.axis;
+    const Vector3<Scalar> g = work.velocity.col(mount).template tail<3>().cross(z);
+    for (int l = mount; l > 0; l = joints[l].parent) {
+      for (int a = joints[l].idx_v; a < joints[l].idx_v + joints[l].nv; ++a) {
+        const Scalar along = Scalar(0.5) * rotor.spin_inertia * g.dot(S.col(a).template tail<3>());
+        C(a, rotor.idx_v) += along;
+        C(rotor.idx_v, a) += along + rotor.spin_inertia * z.dot(work.axis_rate.col(a).template tail<3>());
+      }
+    }
+  }
+}
+
+/// Backward recursion, k = n..1: the composites of sub(k) are complete (the children have
+/// added theirs); fill the entries of k's columns with themselves and with its ancestors',
+/// then add the composites into the parent's.
+template <class Scalar> void backwardPass(const Model<Scalar>& model, Data<Scalar>& data) {
+  const auto& joints = model.jointRecords();
+  auto& work = data.coriolis_workspace;
+  const Matrix6X<Scalar>& S = data.motion_subspace;
+  MatrixX<Scalar>& C = data.coriolis;
+  for (int k = model.jointCount(); k >= 1; --k) {
+    const JointRecord<Scalar>& joint = joints[k];
     const spatial::Inertia<Scalar>& body = work.body[k];
     const Vector3<Scalar> f = work.momentum.col(k);
     const Matrix3<Scalar>& coupling = work.coupling[k];
@@ -215,14 +180,48 @@ const MatrixX<Scalar>& coriolisMatrix(const Model<Scalar>& model, Data<Scalar>& 
         }
       }
     }
-
     if (joint.parent > 0) {
       work.body[joint.parent] += body;
       work.momentum.col(joint.parent) += f;
       work.coupling[joint.parent] += coupling;
     }
   }
-  return C;
+}
+
+}  // namespace coriolis
+}  // namespace detail
+
+/// The Coriolis and centrifugal matrix C(q, q̇) (the paper's H of eqs 16–17) of the chosen
+/// rotor model: C q̇ are the velocity terms of rnea (velocityTerms), and Ḃ − 2C is
+/// skew-symmetric. C is the one built from the Christoffel symbols of the first kind of
+/// B(q) (eq 17), rotor terms included exactly: the spin coupling k_r I_m z_mᵀ ω_M of eq 23
+/// (Complete), none beyond the locked rotor bodies (Approximate, whose k_r² I_m on B's
+/// diagonal is constant; Rigid). With a floating base, the trunk's velocities are its twist,
+/// and C is Pinocchio's: the same sum over the bodies, with the true J̇.
+///
+/// Method: the body-wise factorisation C = Σ_b J_bᵀ(I_b J̇_b + B(I_b, v_b) J_b) of
+/// Echeandia & Wensing (2021) over the augmented links (eqs 21, 27), computed with
+/// subtree composites in the world, plus each rotor's spin as a massless axial body
+/// (docs/coriolis.md). One forward and one backward loop, O(n·d) for a tree of depth d
+/// (O(n²) for a chain); no heap allocation for float and double.
+/// @param rotor_model which rotor dynamics to include (default: the complete model).
+/// @return data.coriolis (nv × nv), valid until the next call with this data.
+/// @throws std::invalid_argument if a size does not match the model, naming the argument.
+template <class Scalar, class Q, class V>
+const MatrixX<Scalar>& coriolisMatrix(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q,
+                                      const Eigen::MatrixBase<V>& dq,
+                                      RotorModel rotor_model = RotorModel::Complete) {
+  detail::checkData(model, data, "coriolisMatrix");
+  detail::checkConfiguration(model, q, "coriolisMatrix");
+  detail::checkVector<Scalar>(dq, model.nv(), "coriolisMatrix", "dq");
+
+  data.coriolis.setZero();
+  detail::placeLinks(model, data, q, detail::kSubspaces);
+  const bool complete = rotor_model == RotorModel::Complete;
+  detail::coriolis::forwardPass(model, data, dq, complete);
+  if (complete) detail::coriolis::addOffParentSpin(model, data);
+  detail::coriolis::backwardPass(model, data);
+  return data.coriolis;
 }
 
 }  // namespace geardyn
