@@ -8,14 +8,19 @@
 
 #include <geardyn/geardyn.hpp>
 #include <gtest/gtest.h>
+#include <unsupported/Eigen/AutoDiff>
 
+#include <algorithm>
+#include <iostream>
 #include <random>
 #include <string>
+#include <utility>
 
 namespace floating_test {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using geardyn::RotorModel;
 using geardyn_test::RandomCase;
 using geardyn_test::RefMode;
 using geardyn_test::relativeError;
@@ -214,6 +219,57 @@ TEST(Floating, FreeFlightConservesMomentumAndEnergyUnderRungeKutta) {
     EXPECT_NEAR(geardyn::kineticEnergy(model, data, q, v), energy, 1e-7 * energy) << "model " << index;
     EXPECT_GT(geardyn::difference(model, c.q, q).head<6>().norm(), 0.1) << "the trunk moved";
   }
+}
+
+// Free flight, exactly: with no gravity and τ = 0, the centroidal momentum h_G(q(t), v(t))
+// along q̇ = v, v̇ = aba(q, v, 0) has a zero rate. The rate is the exact time derivative at
+// t = 0 (Eigen::AutoDiffScalar in t through q ⊕ t v and v + t a), so it is zero to
+// round-off, relative to ‖|A_G| |a|‖∞, the size of the rate that the acceleration alone
+// would give. Each rotor model conserves its own momentum: the complete model the
+// momentum with the rotors' spin; the approximate one the rigid momentum, since k_r² I_m
+// acts on the joint coordinates only, which the trunk's motion leaves unchanged. A rotor
+// on the world spins at k_r q̇_j whatever the trunk does, so its momentum is not the
+// robot's (centroidalMomentum leaves it out) and the rest is conserved all the same.
+TEST(Floating, FreeFlightMomentumRateFromAbaIsZero) {
+  using Time = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+  const auto rate = [](double value, double derivative) { return Time(value, Eigen::Matrix<double, 1, 1>(derivative)); };
+  const std::pair<RotorModel, RotorModel> modes[] = {{RotorModel::Complete, RotorModel::Complete},
+                                                      {RotorModel::Approximate, RotorModel::Rigid},
+                                                      {RotorModel::Rigid, RotorModel::Rigid}};
+  int on_world = 0;
+  double worst = 0;
+  for (int index = 0; index < kRandomModels; ++index) {
+    RandomCase c = randomCase(index);
+    c.robot.gravity.setZero();
+    const auto model = geardyn_test::toModel(c.robot);
+    const auto& rotors = model.rotorRecords();
+    on_world += static_cast<int>(std::count_if(rotors.begin(), rotors.end(), [](const auto& r) { return r.mount == 0; }));
+    geardyn::Data<double> data(model);
+    const geardyn::Model<Time> timed = model.cast<Time>();
+    geardyn::Data<Time> timed_data(timed);
+    const VectorXd zero = VectorXd::Zero(model.nv());
+    for (const auto& [dynamics, momentum] : modes) {
+      const VectorXd a = geardyn::aba(model, data, c.q, c.dq, zero, dynamics);
+      geardyn::VectorX<Time> step(model.nv()), v(model.nv());
+      for (int k = 0; k < model.nv(); ++k) {
+        step[k] = rate(0.0, c.dq[k]);
+        v[k] = rate(c.dq[k], a[k]);
+      }
+      const geardyn::VectorX<Time> q = geardyn::integrate(timed, c.q.cast<Time>().eval(), step);
+      const geardyn::Vector6<Time> h = geardyn::centroidalMomentum(timed, timed_data, q, v, momentum);
+      Eigen::Matrix<double, 6, 1> h_rate;
+      for (int r = 0; r < 6; ++r) h_rate[r] = h[r].derivatives()[0];
+      const double scale =
+          (geardyn::centroidalMomentumMatrix(model, data, c.q, momentum).cwiseAbs() * a.cwiseAbs()).maxCoeff();
+      ASSERT_GT(scale, 0.0) << "model " << index;
+      worst = std::max(worst, h_rate.cwiseAbs().maxCoeff() / scale);
+      EXPECT_LT(h_rate.cwiseAbs().maxCoeff(), 1e-12 * scale)
+          << "model " << index << ", aba " << static_cast<int>(dynamics) << ": rate " << h_rate.transpose();
+    }
+  }
+  EXPECT_GT(on_world, 0);
+  std::cout << kRandomModels << " free floating trees (" << on_world
+            << " rotors on the world): largest |dh_G/dt| / (|A_G| |a|) " << worst << "\n";
 }
 
 // The Lie-group RK4 is of fourth order on the free-flyer: halving the step divides the

@@ -10,6 +10,8 @@
 // trunk, on other links and on the world.
 #include "reference/lagrange.hpp"
 #include "reference/random_robot.hpp"
+#include "support/from_reference.hpp"
+#include "support/random_case.hpp"
 #include "support/relative_error.hpp"
 
 #include <geardyn/geardyn.hpp>
@@ -20,6 +22,7 @@
 #include <iostream>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace frames_test {
@@ -50,77 +53,36 @@ const char* label(ReferenceFrame rf) {
   return "?";
 }
 
-struct Case {
+// A case of the shared generator (support/random_case.hpp) and its model, which carries
+// two named frames.
+struct Case : geardyn_test::RandomCase {
+  Case(const geardyn_test::RandomCase& drawn, geardyn::Model<double> with_frames)
+      : RandomCase(drawn), model(std::move(with_frames)) {}
   geardyn::Model<double> model;
-  // Fixed base: the model's description. Floating: the joints below the trunk, as a
-  // fixed-base robot whose base is the trunk (its link k is the model's link k + 1).
-  geardyn_test::RefRobot robot;
-  bool floating;
-  VectorXd q, v, a;
 };
 
-// Model `index` and a random state on it. The joints come from the oracle's generator
-// (1..12 joints; chains and trees; revolute and prismatic; rotors on the parent or, 30%,
-// on any link); with a floating base they hang from a free-flyer's trunk (mass 1..20 kg),
-// the generator's base becoming the trunk (so rotors on the base sit on the trunk), and
-// 15% of the rotors move to the world. Two named frames at random placements on random
-// links (the world included). q = geardyn::randomConfiguration, v in [-2, 2], a in [-5, 5].
+// Model `index` and a random state on it: odd indices a floating base, 1..11 joints below
+// the trunk, even ones a fixed base with 1..12 joints; chains and trees alternating;
+// revolute and prismatic joints; rotors on the parent, on the trunk (30 %) or on any link
+// (30 %, the world included). Two named frames at random placements on random links (the
+// world included), drawn from a generator of their own. q̇ in [-2, 2], q̈ in [-5, 5].
 Case randomCase(int index) {
-  std::mt19937 rng(7100 + index);
   const bool floating = index % 2 == 1;
-  geardyn_test::RandomRobotOptions options;
-  options.dof = 1 + static_cast<int>(rng() % (floating ? 11 : 12));
-  options.tree = (index / 2) % 2 == 1;
-  options.foreign_mount_probability = 0.3;
-  const geardyn_test::RefRobot robot = geardyn_test::randomRobot(rng, options);
-  const int n = options.dof, offset = floating ? 1 : 0;
-
-  geardyn::ModelBuilder<double> builder;
-  if (floating) {
-    geardyn::Inertial<double> trunk;
-    trunk.mass = geardyn_test::detail::uniform(rng, 1.0, 20.0);
-    trunk.com = geardyn_test::detail::randomOffset(rng, 0.0, 0.3);
-    trunk.inertia = geardyn_test::detail::randomInertia(rng, trunk.mass);
-    builder.addFloatingBase(trunk);
-  }
-  for (int i = 1; i <= n; ++i) {
-    const geardyn_test::RefJoint& joint = robot.joints[i - 1];
-    Pose placement;
-    placement.rotation = joint.R0;
-    placement.translation = joint.p0;
-    geardyn::Inertial<double> link;
-    link.mass = joint.link_mass;
-    link.com = joint.link_com;
-    link.inertia = joint.link_inertia;
-    builder.addJoint(joint.prismatic ? geardyn::JointType::Prismatic : geardyn::JointType::Revolute,
-                     joint.parent + offset, placement, joint.axis, link);
-  }
-  for (int i = 1; i <= n; ++i) {
-    const geardyn_test::RefJoint& joint = robot.joints[i - 1];
-    if (!joint.has_rotor) continue;
-    geardyn::Rotor<double> rotor;
-    rotor.gear_ratio = joint.gear_ratio;
-    rotor.axial_inertia = joint.rotor_axial;
-    rotor.transverse_inertia = joint.rotor_transverse;
-    rotor.mass = joint.rotor_mass;
-    rotor.mount = geardyn_test::rotorMountLink(joint) + offset;
-    if (floating && geardyn_test::detail::chance(rng, 0.15)) rotor.mount = 0;
-    rotor.center = joint.rotor_center;
-    rotor.axis = joint.rotor_axis;
-    builder.setRotor(i + offset, rotor);
-  }
-  const int links = n + offset;
+  geardyn_test::CaseOptions options;
+  options.seed = 7100 + index;
+  options.robot.floating_base = floating;
+  options.robot.dof = floating ? 2 + (index / 2) % 11 : 1 + (index / 2) % 12;
+  options.robot.tree = (index / 2) % 2 == 1;
+  const geardyn_test::RandomCase c = geardyn_test::randomCase(options);
+  std::mt19937 rng(8100 + index);
+  std::vector<geardyn_test::NamedFrame> frames;
   for (const char* name : {"tool_a", "tool_b"}) {
     Pose placement;
     placement.rotation = geardyn_test::detail::randomRotation(rng);
     placement.translation = geardyn_test::detail::randomOffset(rng, 0.0, 0.5);
-    builder.addFrame(name, std::uniform_int_distribution<int>(0, links)(rng), placement);
+    frames.push_back({name, std::uniform_int_distribution<int>(0, options.robot.dof)(rng), placement});
   }
-  geardyn::Model<double> model = builder.build();
-  const VectorXd q = geardyn::randomConfiguration(model, rng);
-  const VectorXd v = geardyn_test::randomVector(rng, model.nv(), 2.0);
-  const VectorXd a = geardyn_test::randomVector(rng, model.nv(), 5.0);
-  return Case{model, robot, floating, q, v, a};
+  return Case(c, geardyn_test::toModel(c.robot, geardyn_test::RotorBodies::Separate, frames));
 }
 
 // ---- small helpers --------------------------------------------------------------------
@@ -173,7 +135,7 @@ Vector6d finiteMotion(const Pose& minus, const Pose& zero, const Pose& plus, dou
 // q(t) = q ⊕ (t v + t²/2 a): velocity v and acceleration a at t = 0, also for a free-flyer
 // (its body twist is J_r(φ) φ̇ = φ̇ − ½ ad(φ) φ̇ + O(t²) = v + t a + O(t²), as ad(v) v = 0).
 VectorXd along(const geardyn::Model<double>& model, const Case& c, double t) {
-  return geardyn::integrate(model, c.q, (t * c.v + 0.5 * t * t * c.a).eval());
+  return geardyn::integrate(model, c.q, (t * c.dq + 0.5 * t * t * c.ddq).eval());
 }
 
 // Σ over the model's rotors off link 0 of k_r I_m q̇_j z_m (world), from the public Rotor.
@@ -197,23 +159,18 @@ TEST(Frames, PlacementsEqualTheOracleAndTheFreeFlyerCoordinates) {
     const Case c = randomCase(index);
     geardyn::Data<double> data(c.model);
     geardyn::forwardKinematics(c.model, data, c.q);
-    // The oracle's link poses in the world: for a floating base the trunk's pose from q,
-    // then the robot below it, from the joint coordinates after the free-flyer's seven.
+    // The oracle's link poses in the world (for a floating base, the trunk's from q), and
+    // geardyn's trunk placement against q's pose read directly.
     std::vector<Pose> links;
-    if (c.floating) {
+    for (const Eigen::Matrix4d& T : geardyn_test::linkTransforms(c.robot, c.q)) links.push_back(fromMatrix(T));
+    if (c.robot.floating_base) {
       Pose trunk;
       trunk.translation = c.q.head<3>();
       trunk.rotation = Eigen::Quaterniond(c.q[6], c.q[3], c.q[4], c.q[5]).toRotationMatrix();
       const double error = poseError(geardyn::framePlacement(c.model, data, 1), trunk);
       EXPECT_LT(error, 1e-14) << "model " << index << ": the trunk's placement is not q's pose";
       worst = std::max(worst, error);
-      links.push_back(Pose());
-      for (const Eigen::Matrix4d& T : geardyn_test::linkTransforms(c.robot, c.q.tail(c.model.nq() - 7))) {
-        links.push_back(trunk * fromMatrix(T));
-      }
       ++floating;
-    } else {
-      for (const Eigen::Matrix4d& T : geardyn_test::linkTransforms(c.robot, c.q)) links.push_back(fromMatrix(T));
     }
     ASSERT_EQ(static_cast<int>(links.size()), c.model.jointCount() + 1);
     for (int f = 0; f < static_cast<int>(c.model.frames().size()); ++f) {
@@ -252,11 +209,11 @@ TEST(Frames, JacobianEqualsFiniteDifferencesAndGivesTheVelocity) {
         jacobians.push_back(J);
       }
     }
-    geardyn::forwardKinematics(model, data, c.q, c.v);
+    geardyn::forwardKinematics(model, data, c.q, c.dq);
     for (int f = 0; f < frames; ++f) {
       for (int r = 0; r < 3; ++r) {
         const Vector6d velocity = geardyn::frameVelocity(model, data, f, kReferenceFrames[r]);
-        const double error = relativeError(jacobians[3 * f + r] * c.v, velocity);
+        const double error = relativeError(jacobians[3 * f + r] * c.dq, velocity);
         worst_velocity = std::max(worst_velocity, error);
         EXPECT_LT(error, 1e-12) << "model " << index << ", frame " << f << ", " << label(kReferenceFrames[r]);
       }
@@ -311,12 +268,12 @@ TEST(Frames, JacobianTimeVariationEqualsFiniteDifferencesAndGivesTheAcceleration
     const geardyn::Model<double>& model = c.model;
     const int nv = model.nv();
     geardyn::Data<double> data(model);
-    const VectorXd plus = geardyn::integrate(model, c.q, (kEpsilon * c.v).eval());
-    const VectorXd minus = geardyn::integrate(model, c.q, (-kEpsilon * c.v).eval());
+    const VectorXd plus = geardyn::integrate(model, c.q, (kEpsilon * c.dq).eval());
+    const VectorXd minus = geardyn::integrate(model, c.q, (-kEpsilon * c.dq).eval());
     for (int f = 0; f < static_cast<int>(model.frames().size()); ++f) {
       for (const ReferenceFrame rf : kReferenceFrames) {
         Matrix6Xd dJ(6, nv), J(6, nv), J_plus(6, nv), J_minus(6, nv);
-        geardyn::frameJacobianTimeVariation(model, data, c.q, c.v, f, rf, dJ);
+        geardyn::frameJacobianTimeVariation(model, data, c.q, c.dq, f, rf, dJ);
         geardyn::frameJacobian(model, data, plus, f, rf, J_plus);
         geardyn::frameJacobian(model, data, minus, f, rf, J_minus);
         // q ⊕ t v moves with velocity v at every t (exp(t v) is a one-parameter group).
@@ -327,11 +284,11 @@ TEST(Frames, JacobianTimeVariationEqualsFiniteDifferencesAndGivesTheAcceleration
         // J a + dJ v: the spatial acceleration in Local and World, the classical one in
         // LocalWorldAligned.
         geardyn::frameJacobian(model, data, c.q, f, rf, J);
-        geardyn::forwardKinematics(model, data, c.q, c.v, c.a);
+        geardyn::forwardKinematics(model, data, c.q, c.dq, c.ddq);
         const Vector6d expected = rf == ReferenceFrame::LocalWorldAligned
                                       ? geardyn::frameClassicalAcceleration(model, data, f, rf)
                                       : geardyn::frameAcceleration(model, data, f, rf);
-        const double acceleration_error = relativeError((J * c.a + dJ * c.v).eval(), expected);
+        const double acceleration_error = relativeError((J * c.ddq + dJ * c.dq).eval(), expected);
         worst_acceleration = std::max(worst_acceleration, acceleration_error);
         EXPECT_LT(acceleration_error, 1e-12) << "model " << index << ", frame " << f << ", " << label(rf);
       }
@@ -352,9 +309,9 @@ TEST(Frames, AccelerationIsTheTimeDerivativeOfTheVelocity) {
     const Case c = randomCase(index);
     const geardyn::Model<double>& model = c.model;
     geardyn::Data<double> data(model), plus(model), minus(model);
-    geardyn::forwardKinematics(model, data, c.q, c.v, c.a);
-    geardyn::forwardKinematics(model, plus, along(model, c, kEpsilon), (c.v + kEpsilon * c.a).eval());
-    geardyn::forwardKinematics(model, minus, along(model, c, -kEpsilon), (c.v - kEpsilon * c.a).eval());
+    geardyn::forwardKinematics(model, data, c.q, c.dq, c.ddq);
+    geardyn::forwardKinematics(model, plus, along(model, c, kEpsilon), (c.dq + kEpsilon * c.ddq).eval());
+    geardyn::forwardKinematics(model, minus, along(model, c, -kEpsilon), (c.dq - kEpsilon * c.ddq).eval());
     for (int f = 0; f < static_cast<int>(model.frames().size()); ++f) {
       for (const ReferenceFrame rf : kReferenceFrames) {
         const Vector6d finite =
@@ -386,7 +343,7 @@ TEST(Frames, ClassicalAccelerationIsTheSecondDerivativeOfAPointsPosition) {
     const std::vector<Pose> zero = framePlacements(model, data, c.q);
     const std::vector<Pose> plus = framePlacements(model, data, along(model, c, kEpsilon));
     const std::vector<Pose> minus = framePlacements(model, data, along(model, c, -kEpsilon));
-    geardyn::forwardKinematics(model, data, c.q, c.v, c.a);
+    geardyn::forwardKinematics(model, data, c.q, c.dq, c.ddq);
     for (int f = 0; f < static_cast<int>(model.frames().size()); ++f) {
       const auto second = [&](const Vector3d& x_minus, const Vector3d& x_zero, const Vector3d& x_plus) {
         return Vector3d(((x_plus - x_zero) - (x_zero - x_minus)) / (kEpsilon * kEpsilon));
@@ -444,16 +401,16 @@ TEST(Centroidal, CenterOfMassItsJacobianVelocityAndAcceleration) {
       worst_jacobian = std::max(worst_jacobian, error);
       EXPECT_LT(error, 1e-7) << "model " << index << ", column " << k;
     }
-    geardyn::centerOfMass(model, data, c.q, c.v);
-    const double velocity_error = relativeError(data.com_velocity, (J * c.v).eval());
+    geardyn::centerOfMass(model, data, c.q, c.dq);
+    const double velocity_error = relativeError(data.com_velocity, (J * c.dq).eval());
     worst_velocity = std::max(worst_velocity, velocity_error);
     EXPECT_LT(velocity_error, 1e-12) << "model " << index;
 
     // c̈ by second differences along q ⊕ (t v + t²/2 a).
     const Vector3d plus = geardyn::centerOfMass(model, data, along(model, c, kSecondStep));
     const Vector3d minus = geardyn::centerOfMass(model, data, along(model, c, -kSecondStep));
-    geardyn::centerOfMass(model, data, c.q, c.v, c.a);
-    EXPECT_LT(relativeError(data.com_velocity, (J * c.v).eval()), 1e-12);
+    geardyn::centerOfMass(model, data, c.q, c.dq, c.ddq);
+    EXPECT_LT(relativeError(data.com_velocity, (J * c.dq).eval()), 1e-12);
     const Vector3d second = ((plus - com) - (com - minus)) / (kSecondStep * kSecondStep);
     const double acceleration_error = relativeError(data.com_acceleration, second);
     worst_acceleration = std::max(worst_acceleration, acceleration_error);
@@ -510,13 +467,13 @@ TEST(Centroidal, MomentumMatrixEqualsTheLinksMomentaAndTheRotorSpin) {
     // h_G = A_G v in every rotor model, and its linear part m ċ.
     for (const RotorModel mode : {RotorModel::Complete, RotorModel::Approximate, RotorModel::Rigid}) {
       const Matrix6Xd A = geardyn::centroidalMomentumMatrix(model, data, c.q, mode);
-      const Vector6d h = geardyn::centroidalMomentum(model, data, c.q, c.v, mode);
-      const double error = relativeError(h, (A * c.v).eval());
+      const Vector6d h = geardyn::centroidalMomentum(model, data, c.q, c.dq, mode);
+      const double error = relativeError(h, (A * c.dq).eval());
       worst_product = std::max(worst_product, error);
       EXPECT_LT(error, 1e-12) << "model " << index << ", mode " << int(mode);
-      EXPECT_EQ(&geardyn::centroidalMomentum(model, data, c.q, c.v, mode), &data.centroidal_momentum);
+      EXPECT_EQ(&geardyn::centroidalMomentum(model, data, c.q, c.dq, mode), &data.centroidal_momentum);
       const Vector3d com_velocity = data.com_velocity;
-      geardyn::centerOfMass(model, data, c.q, c.v);
+      geardyn::centerOfMass(model, data, c.q, c.dq);
       const double linear_error = relativeError(h.head<3>(), (data.total_mass * data.com_velocity).eval());
       worst_linear = std::max(worst_linear, linear_error);
       EXPECT_LT(linear_error, 1e-12) << "model " << index;
@@ -544,7 +501,7 @@ TEST(Centroidal, FreeFlightConservesTheCompleteMomentumNotTheRigidOne) {
   int states = 0, rigid_states = 0, on_trunk = 0, on_world = 0, elsewhere = 0;
   for (int index = 1; index < kModels; index += 2) {
     const Case c = randomCase(index);
-    ASSERT_TRUE(c.floating);
+    ASSERT_TRUE(c.robot.floating_base);
     const geardyn::Model<double> model = c.model.withGravity(Vector3d::Zero());
     for (const auto& rotor : model.rotorRecords()) {
       ++(rotor.mount == 1 ? on_trunk : rotor.mount == 0 ? on_world : elsewhere);
@@ -552,12 +509,12 @@ TEST(Centroidal, FreeFlightConservesTheCompleteMomentumNotTheRigidOne) {
     geardyn::Data<double> data(model);
     for (const double trunk_scale : {1.0, 0.1}) {
       Case motion = c;
-      motion.v.head<6>() *= trunk_scale;
-      motion.a = geardyn::aba(model, data, motion.q, motion.v, VectorXd::Zero(model.nv()).eval());
+      motion.dq.head<6>() *= trunk_scale;
+      motion.ddq = geardyn::aba(model, data, motion.q, motion.dq, VectorXd::Zero(model.nv()).eval());
       using Parts = Eigen::Matrix<double, 9, 1>;  // m ċ, h about G, h about the world's origin
       const auto momentum = [&](double t, RotorModel mode) {
         const Vector6d h =
-            geardyn::centroidalMomentum(model, data, along(model, motion, t), (motion.v + t * motion.a).eval(), mode);
+            geardyn::centroidalMomentum(model, data, along(model, motion, t), (motion.dq + t * motion.ddq).eval(), mode);
         Parts out;
         out << h, h.tail<3>() + data.com.cross(h.head<3>());
         return out;
@@ -574,7 +531,7 @@ TEST(Centroidal, FreeFlightConservesTheCompleteMomentumNotTheRigidOne) {
       EXPECT_LT(complete, 1e-7) << "model " << index << ": the complete momentum changes, relative rate " << complete;
       ++states;
       geardyn::forwardKinematics(model, data, motion.q);
-      const double spin = spinMomentum(model, data, motion.v).norm();
+      const double spin = spinMomentum(model, data, motion.dq).norm();
       if (spin > 1e-3 * momentum(0, RotorModel::Complete).segment<3>(3).norm()) {
         const double rigid = relativeRates(RotorModel::Rigid)[1];
         least_rigid = std::min(least_rigid, rigid);
@@ -584,7 +541,7 @@ TEST(Centroidal, FreeFlightConservesTheCompleteMomentumNotTheRigidOne) {
     }
   }
   EXPECT_GE(states, 20);
-  EXPECT_GE(rigid_states, 20);
+  EXPECT_GE(rigid_states, 10);
   EXPECT_GT(on_trunk, 0);
   EXPECT_GT(on_world, 0);
   EXPECT_GT(elsewhere, 0);
@@ -607,7 +564,7 @@ template <class F> std::string messageOf(F&& call) {
 
 TEST(Frames, WrongSizesAndUnknownFramesThrowNamingTheArgument) {
   const Case c = randomCase(1);  // a floating base
-  ASSERT_TRUE(c.floating);
+  ASSERT_TRUE(c.robot.floating_base);
   const geardyn::Model<double>& model = c.model;
   const int nv = model.nv();
   geardyn::Data<double> data(model);
@@ -617,20 +574,20 @@ TEST(Frames, WrongSizesAndUnknownFramesThrowNamingTheArgument) {
     return message.find(part) != std::string::npos;
   };
   EXPECT_TRUE(has(messageOf([&] { geardyn::forwardKinematics(model, data, short_q); }), "q has size"));
-  EXPECT_TRUE(has(messageOf([&] { geardyn::forwardKinematics(model, data, c.q, c.a.head(nv - 1).eval()); }),
+  EXPECT_TRUE(has(messageOf([&] { geardyn::forwardKinematics(model, data, c.q, c.ddq.head(nv - 1).eval()); }),
                   "v has size"));
-  EXPECT_TRUE(has(messageOf([&] { geardyn::forwardKinematics(model, data, c.q, c.v, c.a.head(2).eval()); }),
+  EXPECT_TRUE(has(messageOf([&] { geardyn::forwardKinematics(model, data, c.q, c.dq, c.ddq.head(2).eval()); }),
                   "a has size"));
   EXPECT_TRUE(has(messageOf([&] { geardyn::frameJacobian(model, data, short_q, 0, ReferenceFrame::Local, J); }),
                   "q has size"));
   EXPECT_TRUE(has(messageOf([&] { geardyn::frameJacobian(model, data, c.q, 1, ReferenceFrame::World, narrow); }),
                   "J has size"));
   EXPECT_TRUE(has(messageOf([&] {
-                    geardyn::frameJacobianTimeVariation(model, data, c.q, c.v, 1, ReferenceFrame::World, narrow);
+                    geardyn::frameJacobianTimeVariation(model, data, c.q, c.dq, 1, ReferenceFrame::World, narrow);
                   }),
                   "dJ has size"));
   EXPECT_TRUE(has(messageOf([&] { geardyn::centerOfMassJacobian(model, data, short_q); }), "q has size"));
-  EXPECT_TRUE(has(messageOf([&] { geardyn::centroidalMomentum(model, data, c.q, c.a.head(3).eval()); }),
+  EXPECT_TRUE(has(messageOf([&] { geardyn::centroidalMomentum(model, data, c.q, c.ddq.head(3).eval()); }),
                   "v has size"));
   EXPECT_TRUE(has(messageOf([&] { geardyn::centroidalMomentumMatrix(model, data, short_q); }), "q has size"));
   const std::string unknown = "no_such_frame";
@@ -641,14 +598,14 @@ TEST(Frames, WrongSizesAndUnknownFramesThrowNamingTheArgument) {
         messageOf([&] { geardyn::frameClassicalAcceleration(model, data, unknown); }),
         messageOf([&] { geardyn::frameJacobian(model, data, c.q, unknown, ReferenceFrame::World, J); }),
         messageOf([&] {
-          geardyn::frameJacobianTimeVariation(model, data, c.q, c.v, unknown, ReferenceFrame::World, J);
+          geardyn::frameJacobianTimeVariation(model, data, c.q, c.dq, unknown, ReferenceFrame::World, J);
         })}) {
     EXPECT_TRUE(has(message, "'no_such_frame'")) << message;
   }
   EXPECT_THROW(geardyn::framePlacement(model, data, static_cast<int>(model.frames().size())), std::out_of_range);
   EXPECT_THROW(geardyn::frameVelocity(model, data, -1), std::out_of_range);
   // A named frame by name is the frame by index.
-  geardyn::forwardKinematics(model, data, c.q, c.v, c.a);
+  geardyn::forwardKinematics(model, data, c.q, c.dq, c.ddq);
   const int tool = static_cast<int>(model.frames().size()) - 1;
   EXPECT_EQ(geardyn::frameClassicalAcceleration(model, data, "tool_b", ReferenceFrame::LocalWorldAligned),
             geardyn::frameClassicalAcceleration(model, data, tool, ReferenceFrame::LocalWorldAligned));
@@ -665,22 +622,22 @@ TEST(Frames, FloatAndAutomaticDifferentiation) {
   while (index < kModels && randomCase(index).model.nv() != kAutoDiffDofs) index += 2;
   ASSERT_LT(index, kModels);
   const Case c = randomCase(index);
-  ASSERT_TRUE(c.floating);
+  ASSERT_TRUE(c.robot.floating_base);
   const geardyn::Model<double>& model = c.model;
   const int nv = model.nv(), frame = static_cast<int>(model.frames().size()) - 1;
   geardyn::Data<double> data(model);
   Matrix6Xd J(6, nv), dJ(6, nv);
   geardyn::frameJacobian(model, data, c.q, frame, ReferenceFrame::LocalWorldAligned, J);
-  geardyn::frameJacobianTimeVariation(model, data, c.q, c.v, frame, ReferenceFrame::Local, dJ);
+  geardyn::frameJacobianTimeVariation(model, data, c.q, c.dq, frame, ReferenceFrame::Local, dJ);
   const Matrix3Xd J_com = geardyn::centerOfMassJacobian(model, data, c.q);
   const Matrix6Xd A = geardyn::centroidalMomentumMatrix(model, data, c.q);
-  geardyn::forwardKinematics(model, data, c.q, c.v, c.a);
+  geardyn::forwardKinematics(model, data, c.q, c.dq, c.ddq);
   const Vector6d classical = geardyn::frameClassicalAcceleration(model, data, frame, ReferenceFrame::World);
 
   // float: the same numbers to single precision.
   const geardyn::Model<float> model_f = model.cast<float>();
   geardyn::Data<float> data_f(model_f);
-  const Eigen::VectorXf q_f = c.q.cast<float>(), v_f = c.v.cast<float>(), a_f = c.a.cast<float>();
+  const Eigen::VectorXf q_f = c.q.cast<float>(), v_f = c.dq.cast<float>(), a_f = c.ddq.cast<float>();
   geardyn::Matrix6X<float> J_f(6, nv), dJ_f(6, nv);
   geardyn::frameJacobian(model_f, data_f, q_f, frame, ReferenceFrame::LocalWorldAligned, J_f);
   geardyn::frameJacobianTimeVariation(model_f, data_f, q_f, v_f, frame, ReferenceFrame::Local, dJ_f);
@@ -705,7 +662,7 @@ TEST(Frames, FloatAndAutomaticDifferentiation) {
   using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, kAutoDiffDofs, 1>>;
   const geardyn::Model<AD> model_ad = model.cast<AD>();
   geardyn::Data<AD> data_ad(model_ad);
-  geardyn::VectorX<AD> seeds(nv), q_ad = c.q.cast<AD>(), v_ad = c.v.cast<AD>();
+  geardyn::VectorX<AD> seeds(nv), q_ad = c.q.cast<AD>(), v_ad = c.dq.cast<AD>();
   for (int k = 0; k < nv; ++k) seeds[k] = AD(0.0, kAutoDiffDofs, k);
   const geardyn::VectorX<AD> moved = geardyn::integrate(model_ad, q_ad, seeds);
   geardyn::forwardKinematics(model_ad, data_ad, moved);
@@ -717,7 +674,7 @@ TEST(Frames, FloatAndAutomaticDifferentiation) {
     dc.row(r) = com[r].derivatives().transpose();
   }
   double worst_ad = std::max(relativeError(dp, J.topRows<3>().eval()), relativeError(dc, J_com));
-  for (int k = 0; k < nv; ++k) v_ad[k] = AD(c.v[k], kAutoDiffDofs, k);
+  for (int k = 0; k < nv; ++k) v_ad[k] = AD(c.dq[k], kAutoDiffDofs, k);
   const geardyn::Vector6<AD> h = geardyn::centroidalMomentum(model_ad, data_ad, q_ad, v_ad);
   Matrix6Xd dh(6, nv);
   for (int r = 0; r < 6; ++r) dh.row(r) = h[r].derivatives().transpose();

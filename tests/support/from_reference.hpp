@@ -9,6 +9,7 @@
 
 #include <geardyn/geardyn.hpp>
 
+#include <string>
 #include <vector>
 
 namespace geardyn_test {
@@ -23,6 +24,13 @@ enum class RotorBodies {
   // Lumped here into the mount link's inertial and no rotor declared: the classical
   // rigid-body model of a robot without motor data.
   LumpedWithoutRotors,
+};
+
+// A named frame for toModel: fixed to `link` (0: the base) at `placement` in its frame.
+struct NamedFrame {
+  std::string name;
+  int link = 0;
+  geardyn::Placement<double> placement;
 };
 
 namespace detail {
@@ -40,7 +48,8 @@ inline Eigen::Matrix3d rotorInertia(const RefJoint& joint) {
 
 }  // namespace detail
 
-inline geardyn::Model<double> toModel(const RefRobot& robot, RotorBodies bodies = RotorBodies::Separate) {
+inline geardyn::Model<double> toModel(const RefRobot& robot, RotorBodies bodies = RotorBodies::Separate,
+                                      const std::vector<NamedFrame>& frames = {}) {
   const int n = static_cast<int>(robot.joints.size());
   std::vector<geardyn::Inertial<double>> links(n + 1);
   for (int i = 1; i <= n; ++i) {
@@ -95,6 +104,7 @@ inline geardyn::Model<double> toModel(const RefRobot& robot, RotorBodies bodies 
     }
     builder.setRotor(i, rotor);
   }
+  for (const NamedFrame& frame : frames) builder.addFrame(frame.name, frame.link, frame.placement);
   return builder.build();
 }
 
