@@ -112,29 +112,26 @@ if(TARGET geardyn-cli)
 endif()
 # ---- end of the geardyn tool ----------------------------------------------------
 
-# ---- The identification example (tests/examples/identify_test.cmake) -------------
-# Runs geardyn-identify and checks its claims: the complete model's estimates within 4
-# standard deviations of the truth, the usual model's biased and worse on validation.
+# ---- The examples' claims (tests/examples/<name>_test.cmake) ---------------------
+# geardyn_add_example_test(<name> <-Dvar=value>...): ctest test <name>_example runs the CMake
+# script tests/examples/<name>_test.cmake with the given definitions, which runs the
+# example and checks what it claims.
+function(geardyn_add_example_test name)
+  add_test(NAME ${name}_example
+    COMMAND "${CMAKE_COMMAND}" ${ARGN} -P "${CMAKE_CURRENT_SOURCE_DIR}/examples/${name}_test.cmake")
+  set_tests_properties(${name}_example PROPERTIES TIMEOUT 120)
+endfunction()
 if(GEARDYN_BUILD_EXAMPLES AND TARGET geardyn::urdf)
-  add_test(NAME identify_example
-    COMMAND "${CMAKE_COMMAND}" "-DIDENTIFY=$<TARGET_FILE:geardyn-identify>"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/examples/identify_test.cmake")
-  set_tests_properties(identify_example PROPERTIES TIMEOUT 120)
+  # geardyn-identify: the complete model's estimates within 4 standard deviations of the
+  # truth, the usual model's biased and worse on validation.
+  geardyn_add_example_test(identify "-DIDENTIFY=$<TARGET_FILE:geardyn-identify>")
+  # geardyn-legged: the usual model's trunk and joints off at touch-down, each model's
+  # angular momentum and energy bookkeeping kept, torque differences.
+  geardyn_add_example_test(legged "-DLEGGED=$<TARGET_FILE:geardyn-legged>"
+    "-DMODEL=${PROJECT_SOURCE_DIR}/examples/models/mini_cheetah.urdf"
+    "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/examples/legged")
 endif()
-# ---- end of the identification example ------------------------------------------
-
-# ---- The legged example (tests/examples/legged_test.cmake) ----------------------
-# Runs geardyn-legged and checks its claims: the usual model's trunk and joints off at
-# touch-down, each model's angular momentum and energy bookkeeping kept, torque differences.
-if(GEARDYN_BUILD_EXAMPLES AND TARGET geardyn::urdf)
-  add_test(NAME legged_example
-    COMMAND "${CMAKE_COMMAND}" "-DLEGGED=$<TARGET_FILE:geardyn-legged>"
-      "-DMODEL=${PROJECT_SOURCE_DIR}/examples/models/mini_cheetah.urdf"
-      "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/examples/legged"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/examples/legged_test.cmake")
-  set_tests_properties(legged_example PROPERTIES TIMEOUT 120)
-endif()
-# ---- end of the legged example --------------------------------------------------
+# ---- end of the examples' claims ------------------------------------------------
 
 # ---- README example -----------------------------------------------------------
 # The program in README.md between the readme-example markers must build and
