@@ -4,7 +4,8 @@
 #
 # Each peer is one translation unit of its own, an OBJECT library that alone sees that
 # peer's headers: pinocchio_peer.cpp the pin wheel's include directory (which also holds
-# the wheel's urdfdom, TinyXML2 and Boost), kdl_peer.cpp Debian's KDL. None of them
+# the wheel's urdfdom, TinyXML2 and Boost) and interop/ (the extended tree, shared with
+# the tests' Pinocchio cross-check), kdl_peer.cpp Debian's KDL. None of them
 # includes geardyn: the peers get a plain RobotDescription (description.hpp), so every
 # library builds and owns its data. All are compiled with this build's flags.
 
@@ -118,6 +119,9 @@ if(GEARDYN_BENCH_PINOCCHIO AND pinocchio_prefix)
     target_compile_features(geardyn_bench_pinocchio PRIVATE cxx_std_17)
     target_include_directories(geardyn_bench_pinocchio SYSTEM PRIVATE
       "$<TARGET_PROPERTY:pinocchio::pinocchio_headers,INTERFACE_INCLUDE_DIRECTORIES>")
+    # geardyn_pinocchio/extended_tree.hpp, the extended tree the Pinocchio cross-check of
+    # the tests builds too (Pinocchio only, no geardyn header).
+    target_include_directories(geardyn_bench_pinocchio PRIVATE "${PROJECT_SOURCE_DIR}/interop")
     target_compile_definitions(geardyn_bench_pinocchio PRIVATE
       "$<TARGET_PROPERTY:pinocchio::pinocchio_headers,INTERFACE_COMPILE_DEFINITIONS>")
     target_link_libraries(geardyn_bench_pinocchio PRIVATE Boost::boost Eigen3::Eigen benchmark::benchmark)

@@ -25,30 +25,43 @@ struct BodyInertia {
   Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();
 };
 
+/// What joint i moves: one angle, one displacement, or (only joint 1) the free-flyer, the
+/// trunk's pose in the world, exactly as Pinocchio's JointModelFreeFlyer (q = [x y z qx qy
+/// qz qw], v = [linear; angular] in the trunk's frame; docs/architecture.md).
+enum class JointKind { Revolute, Prismatic, FreeFlyer };
+
 /// Joint i (1..n) of the description, numbered as in geardyn.
 struct Joint {
   std::string name;
-  int parent = 0;  // 0: the base
-  bool prismatic = false;
-  /// Placement of joint frame i in the frame of link parent at q_i = 0.
+  int parent = 0;  // 0: the base (the world, for the free-flyer)
+  JointKind kind = JointKind::Revolute;
+  /// Where its coordinates start in q and its velocities in q̇, q̈ and τ (geardyn's
+  /// Model::coordinates(i)): 7 and 6 of them for the free-flyer, 1 and 1 otherwise.
+  int idx_q = 0, idx_v = 0;
+  /// Placement of joint frame i in the frame of link parent at q_i = 0 (the identity for
+  /// the free-flyer).
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-  /// Unit axis in frame i.
+  /// Unit axis in frame i (unused by the free-flyer).
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   /// geardyn's augmented link i: the link with the rigid bodies of the rotors it carries
   /// (what a library without rotor spin must be given: rigid and armature models).
   BodyInertia augmented;
-  /// Link i for the extended tree, where each rotor is a body of its own: the link's own
-  /// inertial, less the axial inertia I_m z zᵀ of every rotor whose rigid body the URDF
-  /// already counted in this link (massless rotors, `rigid_body_in_mount_inertial`).
-  BodyInertia extended;
+  /// Link i's own inertial, without any rotor: its body in the extended tree, where each
+  /// rotor is a body of its own (interop/geardyn_pinocchio/extended_tree.hpp gives back
+  /// the axial inertia of a rotor that the URDF already counted here,
+  /// Rotor::in_mount_inertial).
+  BodyInertia link;
 };
 
 /// The rotor driving joint `joint`, resolved (geardyn's Model::rotor).
 struct Rotor {
   int joint = 0;
   double gear_ratio = 1, axial_inertia = 0, transverse_inertia = 0, mass = 0;
-  int mount = 0;  // link 0..n carrying the stator
+  int mount = 0;  // link 0..n carrying the stator (1 with a floating base: the trunk)
+  /// The mount's inertial already counts this rotor's rigid body (geardyn's
+  /// Rotor::rigid_body_in_mount_inertial: massless, I_t = 0).
+  bool in_mount_inertial = false;
   /// Centre and unit spin axis in the mount link's frame.
   Eigen::Vector3d center = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitZ();
   /// The rotor as a rigid body about its centre: mass, I_t (1 − z zᵀ) + I_m z zᵀ.
@@ -62,18 +75,26 @@ struct RobotDescription {
   std::vector<Joint> joints;  // joints[i-1] is joint i
   std::vector<Rotor> rotors;  // in joint order
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);
-  int nv() const { return static_cast<int>(joints.size()); }
-  /// A serial chain: joint i's parent is link i-1 (what KDL's Chain can hold).
+  int jointCount() const { return static_cast<int>(joints.size()); }
+  /// Joint 1 is a free-flyer (the only place one can be).
+  bool floating() const { return !joints.empty() && joints.front().kind == JointKind::FreeFlyer; }
+  /// Sizes of q and of q̇, q̈, τ: the free-flyer has 7 coordinates and 6 velocities.
+  int nq() const { return jointCount() + (floating() ? 6 : 0); }
+  int nv() const { return jointCount() + (floating() ? 5 : 0); }
+  /// A serial chain over a fixed base: joint i's parent is link i-1 (what KDL's Chain can
+  /// hold; KDL has no free-flyer).
   bool isChain() const {
-    for (int i = 1; i <= nv(); ++i) {
+    if (floating()) return false;
+    for (int i = 1; i <= jointCount(); ++i) {
       if (joints[i - 1].parent != i - 1) return false;
     }
     return true;
   }
-  /// k_r² I_m per joint (0 without a rotor): the armature of the usual model.
+  /// k_r² I_m per velocity (0 without a rotor, and on the free-flyer's six): the armature
+  /// of the usual model.
   Eigen::VectorXd armature() const {
     Eigen::VectorXd out = Eigen::VectorXd::Zero(nv());
-    for (const Rotor& r : rotors) out[r.joint - 1] = r.gear_ratio * r.gear_ratio * r.axial_inertia;
+    for (const Rotor& r : rotors) out[joints[r.joint - 1].idx_v] = r.gear_ratio * r.gear_ratio * r.axial_inertia;
     return out;
   }
 };
@@ -81,8 +102,10 @@ struct RobotDescription {
 /// The state every library is timed at: drawn once per robot from a seed derived from
 /// its name, so each library sees the same numbers.
 struct State {
+  /// q has nq() entries, q̇ and q̈ nv().
   Eigen::VectorXd q, dq, ddq;
-  /// Joint torques, the input of forward dynamics.
+  /// Generalised forces (with a floating base the first six are a wrench on the trunk),
+  /// the input of forward dynamics.
   Eigen::VectorXd tau;
 };
 
@@ -92,24 +115,40 @@ inline std::uint32_t seedOf(const std::string& name, std::uint32_t salt = 0) {
   return hash;
 }
 
-/// q uniform in [-π, π], q̇ and q̈ uniform in [-1, 1], τ uniform in [-10, 10].
-inline State randomState(int n, std::uint32_t seed) {
+/// q uniform in [-π, π], q̇ and q̈ uniform in [-1, 1], τ uniform in [-10, 10]. With a
+/// floating base, q starts with the free-flyer's position, uniform in [-1, 1]³ m, and a
+/// unit quaternion uniform over the rotations (four uniform numbers in [-1, 1] drawn
+/// until their norm is in [0.1, 1], normalised), then the joints' angles as above. On a
+/// fixed base the draws are those of the joints alone, as they always were, so that its
+/// timings stay comparable with earlier runs.
+inline State randomState(const RobotDescription& robot, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const int nq = robot.nq(), nv = robot.nv();
   State s;
-  s.q.resize(n);
-  s.dq.resize(n);
-  s.ddq.resize(n);
-  for (int k = 0; k < n; ++k) s.q[k] = 3.141592653589793 * unit(rng);
-  for (int k = 0; k < n; ++k) s.dq[k] = unit(rng);
-  for (int k = 0; k < n; ++k) s.ddq[k] = unit(rng);
-  s.tau.resize(n);
-  for (int k = 0; k < n; ++k) s.tau[k] = 10.0 * unit(rng);
+  s.q.resize(nq);
+  s.dq.resize(nv);
+  s.ddq.resize(nv);
+  int k = 0;
+  if (robot.floating()) {
+    for (; k < 3; ++k) s.q[k] = unit(rng);
+    Eigen::Vector4d quaternion;  // x y z w
+    do {
+      for (int a = 0; a < 4; ++a) quaternion[a] = unit(rng);
+    } while (quaternion.norm() < 0.1 || quaternion.norm() > 1);
+    s.q.segment<4>(3) = quaternion.normalized();
+    k = 7;
+  }
+  for (; k < nq; ++k) s.q[k] = 3.141592653589793 * unit(rng);
+  for (k = 0; k < nv; ++k) s.dq[k] = unit(rng);
+  for (k = 0; k < nv; ++k) s.ddq[k] = unit(rng);
+  s.tau.resize(nv);
+  for (k = 0; k < nv; ++k) s.tau[k] = 10.0 * unit(rng);
   return s;
 }
 
 /// The timed state of a robot.
-inline State benchState(const RobotDescription& robot) { return randomState(robot.nv(), seedOf(robot.name)); }
+inline State benchState(const RobotDescription& robot) { return randomState(robot, seedOf(robot.name)); }
 
 /// Benchmark names are "<algorithm>/<library>/<variant>/<robot>", e.g.
 /// "rnea/geardyn/complete/panda" or "crba/pinocchio/armature/chain64"; report.py

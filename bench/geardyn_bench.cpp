@@ -101,9 +101,10 @@ int crossCheck(const std::vector<Robot>& robots, std::ostream& log) {
   int failures = 0;
   std::vector<std::string> failed;
   log << "Start-up cross-check: max over 4 random states of |x - x_geardyn|_inf / max(1, |x_geardyn|_inf), x = tau"
-      << " (rnea), B (crba) or ddq (aba); tolerance " << tolerance << ", " << forward_tolerance
-      << " for aba; '-': peer not built, robot not a chain, or model too large for it\n";
-  log << std::left << std::setw(10) << "robot" << std::right << std::setw(5) << "n" << std::setw(14) << "pin ext-tree"
+      << " (rnea), B (crba) or ddq (aba), all nv rows (a free-flyer's six included); tolerance " << tolerance << ", "
+      << forward_tolerance << " for aba; '-': peer not built, robot not a chain (KDL: a tree or a floating base),"
+      << " or model too large for it\n";
+  log << std::left << std::setw(13) << "robot" << std::right << std::setw(5) << "nv" << std::setw(14) << "pin ext-tree"
       << std::setw(14) << "pin armature" << std::setw(14) << "pin rigid" << std::setw(14) << "KDL rigid" << std::setw(14)
       << "KDL armature" << std::setw(11) << "pin crba" << std::setw(11) << "pin ext B" << std::setw(11)
       << "pin aba" << std::setw(18) << "complete-approx" << "\n";
@@ -117,7 +118,7 @@ int crossCheck(const std::vector<Robot>& robots, std::ostream& log) {
     std::vector<Eigen::VectorXd> complete, approximate, rigid_tau, fd_approximate;
     std::vector<Eigen::MatrixXd> mass_complete, mass_approximate;
     for (int sample = 0; sample < 4; ++sample) {
-      const State s = sample == 0 ? benchState(d) : randomState(n, seedOf(d.name, static_cast<std::uint32_t>(sample)));
+      const State s = sample == 0 ? benchState(d) : randomState(d, seedOf(d.name, static_cast<std::uint32_t>(sample)));
       states.push_back(s);
       complete.push_back(geardyn::rnea(robot.model, data, s.q, s.dq, s.ddq, RotorModel::Complete));
       approximate.push_back(geardyn::rnea(robot.model, data, s.q, s.dq, s.ddq, RotorModel::Approximate));
@@ -168,7 +169,7 @@ int crossCheck(const std::vector<Robot>& robots, std::ostream& log) {
         failed.push_back(robot.name + ": " + what + " differ by " + formatError(error));
       }
     }
-    log << std::left << std::setw(10) << robot.name << std::right << std::setw(5) << n << std::setw(14)
+    log << std::left << std::setw(13) << robot.name << std::right << std::setw(5) << n << std::setw(14)
         << formatError(ext) << std::setw(14) << formatError(armature) << std::setw(14) << formatError(rigid)
         << std::setw(14) << formatError(kdl_rigid) << std::setw(14) << formatError(kdl_armature) << std::setw(11)
         << formatError(crba) << std::setw(11) << formatError(ext_mass) << std::setw(11) << formatError(aba)

@@ -21,7 +21,8 @@ struct Robot {
 };
 
 struct RobotOptions {
-  /// Directory of the bundled URDFs (elbow.urdf, puma560.urdf); empty: skip them.
+  /// Directory of the bundled URDFs (elbow.urdf, puma560.urdf, mini_cheetah.urdf); empty:
+  /// skip them.
   std::string models_dir;
   /// example-robot-data's panda.urdf; empty or missing: Panda's parameters typed in.
   std::string panda_urdf;
@@ -29,7 +30,8 @@ struct RobotOptions {
   std::vector<int> chain_lengths{1, 2, 4, 7, 8, 16, 32, 64, 128, 256, 512};
 };
 
-/// The robots, in the order they are reported: elbow, puma560, panda, chain<n>.
+/// The robots, in the order they are reported: elbow, puma560, panda, mini_cheetah,
+/// quadruped18 (both on a free-flyer), chain<n>.
 /// Notes (a missing file, the Panda fallback) go to `log`.
 std::vector<Robot> makeRobots(const RobotOptions& options, std::ostream& log);
 
@@ -40,7 +42,8 @@ geardyn::Model<double> pandaTypedInForCheck();
 /// geardyn's Model flattened for the peers.
 RobotDescription describe(const geardyn::Model<double>& model, const std::string& name);
 
-/// rnea in the three rotor models (double) and the complete one in float.
+/// rnea in the three rotor models (double) and the complete one in float; massMatrix,
+/// forwardDynamics, aba, coriolisMatrix and regressor in the complete model.
 void registerGeardynBenchmarks(const Robot& robot);
 
 /// Compares geardyn with every peer on a few random states of each robot (relative

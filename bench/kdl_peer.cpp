@@ -1,11 +1,13 @@
-// KDL (Debian's liborocos-kdl), chains only: KDL::ChainIdSolver_RNE on a KDL::Chain built
-// from the RobotDescription the way kdl_parser builds one from a URDF: segment i is
-// joint i, a RotAxis (TransAxis) joint through the joint's origin about its axis, both in
-// the parent link's frame, followed by f_tip = the joint's placement, so that the tip
-// frame of segment i is geardyn's frame of link i; its inertia is augmented link i
-// (rotor rigid bodies included) about its centre of mass. KDL has no rotor spin: it
+// KDL (Debian's liborocos-kdl), chains on a fixed base only: KDL::ChainIdSolver_RNE on a
+// KDL::Chain built from the RobotDescription the way kdl_parser builds one from a URDF:
+// segment i is joint i, a RotAxis (TransAxis) joint through the joint's origin about its
+// axis, both in the parent link's frame, followed by f_tip = the joint's placement, so
+// that the tip frame of segment i is geardyn's frame of link i; its inertia is augmented
+// link i (rotor rigid bodies included) about its centre of mass. KDL has no rotor spin: it
 // computes geardyn's RotorModel::Rigid, and with each KDL::Joint's `inertia` set to
-// k_r² I_m the armature model, RotorModel::Approximate.
+// k_r² I_m the armature model, RotorModel::Approximate. KDL's chain solvers have no
+// floating base: the floating robots (mini_cheetah, quadruped18), like trees, are neither
+// checked nor timed ('-' in the cross-check's table and the report).
 //
 // Unlike the other libraries, KDL runs precompiled code: Debian's shared library, built
 // with Debian's flags, not the benchmark's (bench/README.md).
@@ -36,11 +38,11 @@ KDL::Chain buildChain(const RobotDescription& robot, PeerModel kind) {
   if (!robot.isChain()) throw std::invalid_argument("kdl_peer: " + robot.name + " is not a chain");
   const Eigen::VectorXd armature = robot.armature();
   KDL::Chain chain;
-  for (int i = 1; i <= robot.nv(); ++i) {
+  for (int i = 1; i <= robot.jointCount(); ++i) {
     const Joint& j = robot.joints[i - 1];
     const double joint_inertia = kind == PeerModel::Armature ? armature[i - 1] : 0.0;
     const KDL::Joint joint(j.name, vector(j.translation), vector(j.rotation * j.axis),
-                           j.prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis, 1.0, 0.0, joint_inertia);
+                           j.kind == JointKind::Prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis, 1.0, 0.0, joint_inertia);
     const KDL::Frame tip(rotation(j.rotation), vector(j.translation));
     const Eigen::Matrix3d& I = j.augmented.inertia_com;
     const KDL::RigidBodyInertia body(j.augmented.mass, vector(j.augmented.com),

@@ -70,6 +70,13 @@ std::vector<int> parseList(const std::string& text) {
   return out;
 }
 
+// "n = 7", or for a floating base "nv = 18, nq = 19, floating base (KDL: not timed)".
+std::string sizes(const Robot& robot) {
+  const RobotDescription& d = robot.description;
+  if (!d.floating()) return "n = " + std::to_string(d.nv());
+  return "nv = " + std::to_string(d.nv()) + ", nq = " + std::to_string(d.nq()) + ", floating base (KDL: not timed)";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -128,7 +135,7 @@ int main(int argc, char** argv) {
 #endif
   std::cerr << "; " << compiler() << " " << GEARDYN_BENCH_CXX_FLAGS << "\n";
   for (const Robot& robot : robots) {
-    std::cerr << "  " << robot.name << " (n = " << robot.model.nv() << ", " << robot.description.rotors.size()
+    std::cerr << "  " << robot.name << " (" << sizes(robot) << ", " << robot.description.rotors.size()
               << " rotors): " << robot.source << "\n";
   }
 
@@ -160,7 +167,7 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("kdl", kdl_peer::version() + " (Debian's shared library)");
 #endif
   for (const Robot& robot : robots) {
-    benchmark::AddCustomContext("robot." + robot.name, "n = " + std::to_string(robot.model.nv()) + ": " + robot.source);
+    benchmark::AddCustomContext("robot." + robot.name, sizes(robot) + ": " + robot.source);
   }
 
   for (const Robot& robot : robots) {

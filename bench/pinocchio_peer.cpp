@@ -3,15 +3,20 @@
 // template it calls with the benchmark's flags (pinocchio::pinocchio_headers; the
 // precompiled pinocchio_default would run the wheel's code instead, see bench/README.md).
 //
-// Three models of one robot:
+// Three models of one robot (a free-flyer root as pin::JointModelFreeFlyer at the identity
+// placement, carrying the trunk, then the rest in geardyn's order, depth first):
 //   rigid      augmented links (each link with the rigid bodies of the rotors it carries),
-//   armature   the same with model.armature = k_r² I_m: the usual model, geardyn's
-//              RotorModel::Approximate,
+//   armature   the same with model.armature = k_r² I_m (0 on a free-flyer's six velocities):
+//              the usual model, geardyn's RotorModel::Approximate,
 //   extended   every rotor a revolute body of its own on its mount link, spinning about
-//              z_m through its centre (RZ in a frame whose z is z_m), at angle k_r q_i:
-//              τ = Pᵀ rnea_ext(P q, P q̇, P q̈), the complete model (RotorModel::Complete).
+//              z_m through its centre, at angle k_r q_i (a rotor on the trunk hangs on the
+//              free-flyer): τ = Pᵀ rnea_ext(P q, P q̇, P q̈), the complete model
+//              (RotorModel::Complete), built by interop/geardyn_pinocchio/extended_tree.hpp,
+//              as the Pinocchio cross-check of the tests builds it.
 #include "description.hpp"
 #include "timing.hpp"
+
+#include "geardyn_pinocchio/extended_tree.hpp"
 
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
@@ -23,6 +28,7 @@
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #ifdef PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION
@@ -37,14 +43,20 @@ namespace pin = pinocchio;
 bool same(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm() < 1e-12; }
 
 // The joint types Pinocchio's URDF parser picks: RX/RY/RZ (PX/PY/PZ) for an axis along a
-// coordinate axis, the unaligned joint otherwise.
+// coordinate axis, the unaligned joint otherwise; the free-flyer of buildModel(urdf,
+// JointModelFreeFlyer(), model).
 pin::JointModel jointModel(const Joint& joint) {
   const Eigen::Vector3d& a = joint.axis;
-  if (joint.prismatic) {
-    if (same(a, Eigen::Vector3d::UnitX())) return pin::JointModelPX();
-    if (same(a, Eigen::Vector3d::UnitY())) return pin::JointModelPY();
-    if (same(a, Eigen::Vector3d::UnitZ())) return pin::JointModelPZ();
-    return pin::JointModelPrismaticUnaligned(a);
+  switch (joint.kind) {
+    case JointKind::FreeFlyer:
+      return pin::JointModelFreeFlyer();
+    case JointKind::Prismatic:
+      if (same(a, Eigen::Vector3d::UnitX())) return pin::JointModelPX();
+      if (same(a, Eigen::Vector3d::UnitY())) return pin::JointModelPY();
+      if (same(a, Eigen::Vector3d::UnitZ())) return pin::JointModelPZ();
+      return pin::JointModelPrismaticUnaligned(a);
+    case JointKind::Revolute:
+      break;
   }
   if (same(a, Eigen::Vector3d::UnitX())) return pin::JointModelRX();
   if (same(a, Eigen::Vector3d::UnitY())) return pin::JointModelRY();
@@ -94,122 +106,186 @@ void reportSkipped(const RobotDescription& robot, PeerModel kind) {
 
 pin::Inertia inertia(const BodyInertia& body) { return pin::Inertia(body.mass, body.com, body.inertia_com); }
 
-// Where each joint and each rotor of the description sits in Pinocchio's velocity vector.
-struct Layout {
-  std::vector<int> link_v;   // joint i at link_v[i-1]
-  std::vector<int> rotor_v;  // robot.rotors[k] at rotor_v[k] (extended tree only)
-  bool links_first = true;   // link_v[i-1] == i-1: the joints fill the head, in order
-};
+// Whether each joint's parent is on the path from the base to the previous joint's link:
+// numbered depth first, as Pinocchio's parsers number joints and as crba and aba (not
+// rnea) need, every subtree one contiguous range of velocity indices. geardyn's URDF
+// order and every robot of robots.cpp are.
+bool depthFirst(const RobotDescription& robot) {
+  std::vector<int> path{0};
+  for (int i = 1; i <= robot.jointCount(); ++i) {
+    while (!path.empty() && path.back() != robot.joints[i - 1].parent) path.pop_back();
+    if (path.empty()) return false;
+    path.push_back(i);
+  }
+  return true;
+}
 
-// Joints are added depth-first, as Pinocchio's parsers do: crba and aba (not rnea) need
-// every subtree to be one contiguous range of velocity indices. In the extended tree a
-// link's rotors come after its child links' subtrees; for a chain that puts the n joints
-// first, in order, and the rotors after them, by decreasing mount link.
-pin::Model buildModel(const RobotDescription& robot, PeerModel kind, Layout& layout) {
-  pin::Model model;
-  model.gravity = pin::Motion(robot.gravity, Eigen::Vector3d::Zero());
-  const int n = robot.nv();
-  const bool extended = kind == PeerModel::ExtendedTree;
-  std::vector<std::vector<int>> child_links(n + 1), rotors_on(n + 1);
-  for (int i = 1; i <= n; ++i) child_links[robot.joints[i - 1].parent].push_back(i);
-  for (std::size_t k = 0; k < robot.rotors.size() && extended; ++k) rotors_on[robot.rotors[k].mount].push_back(int(k));
-  std::vector<pin::JointIndex> ids(n + 1, 0), rotor_ids(robot.rotors.size(), 0);
-  // Iterative depth-first walk: a link's child links (each with its whole subtree), then
-  // its rotors. `pending` holds (link, next child position).
-  std::vector<std::pair<int, std::size_t>> pending{{0, 0}};
-  while (!pending.empty()) {
-    auto& [link, next] = pending.back();
-    if (next < child_links[link].size()) {
-      const int i = child_links[link][next++];
-      const Joint& joint = robot.joints[i - 1];
-      ids[i] = model.addJoint(ids[link], jointModel(joint), pin::SE3(joint.rotation, joint.translation), joint.name);
-      model.appendBodyToJoint(ids[i], inertia(extended ? joint.extended : joint.augmented));
-      pending.emplace_back(i, 0);
-      continue;
-    }
-    for (int k : rotors_on[link]) {
-      const Rotor& rotor = robot.rotors[k];
-      const Eigen::Matrix3d frame =
-          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), rotor.axis).toRotationMatrix();
-      rotor_ids[k] = model.addJoint(ids[link], pin::JointModelRZ(), pin::SE3(frame, rotor.center),
-                                    "rotor_" + robot.joints[rotor.joint - 1].name);
-      BodyInertia body;
-      body.mass = rotor.mass;
-      body.inertia_com = Eigen::Vector3d(rotor.transverse_inertia, rotor.transverse_inertia, rotor.axial_inertia).asDiagonal();
-      model.appendBodyToJoint(rotor_ids[k], inertia(body));
-    }
-    pending.pop_back();
-  }
-  layout = Layout();
-  for (int i = 1; i <= n; ++i) {
-    layout.link_v.push_back(model.idx_vs[ids[i]]);
-    layout.links_first = layout.links_first && layout.link_v.back() == i - 1;
-  }
-  for (std::size_t k = 0; k < rotor_ids.size() && extended; ++k) layout.rotor_v.push_back(model.idx_vs[rotor_ids[k]]);
-  if (!extended && !layout.links_first) {
+// The robot in Pinocchio, joint i of the description as joint i (0: the universe), link
+// i's body `body` of the description's joint i; its q, q̇ entries then sit where geardyn's
+// do (checked).
+pin::Model treeModel(const RobotDescription& robot, BodyInertia Joint::*body) {
+  if (!depthFirst(robot)) {
     throw std::invalid_argument("pinocchio_peer: the joints of " + robot.name + " are not in depth-first order");
   }
-  if (kind == PeerModel::Armature) model.armature = robot.armature();
+  pin::Model model;
+  model.name = robot.name;
+  model.gravity = pin::Motion(robot.gravity, Eigen::Vector3d::Zero());
+  for (const Joint& joint : robot.joints) {
+    const pin::JointIndex id = model.addJoint(static_cast<pin::JointIndex>(joint.parent), jointModel(joint),
+                                              pin::SE3(joint.rotation, joint.translation), joint.name);
+    model.appendBodyToJoint(id, inertia(joint.*body));
+    if (model.idx_qs[id] != joint.idx_q || model.idx_vs[id] != joint.idx_v) {
+      throw std::logic_error("pinocchio_peer: " + robot.name + ": joint " + joint.name + " at q[" +
+                             std::to_string(model.idx_qs[id]) + "], v[" + std::to_string(model.idx_vs[id]) +
+                             "] in Pinocchio, q[" + std::to_string(joint.idx_q) + "], v[" +
+                             std::to_string(joint.idx_v) + "] in geardyn");
+    }
+  }
   return model;
 }
 
+// The description's rotors for extendTree: Pinocchio joint i moves link i, so a rotor's
+// driven joint and mount keep their numbers.
+std::vector<geardyn_pinocchio::RotorBody> rotorBodies(const RobotDescription& robot) {
+  std::vector<geardyn_pinocchio::RotorBody> out;
+  for (const Rotor& r : robot.rotors) {
+    geardyn_pinocchio::RotorBody body;
+    body.driven = static_cast<pin::JointIndex>(r.joint);
+    body.mount = static_cast<pin::JointIndex>(r.mount);
+    body.gear_ratio = r.gear_ratio;
+    body.center = r.center;
+    body.axis = r.axis;
+    body.mass = r.mass;
+    body.axial_inertia = r.axial_inertia;
+    body.transverse_inertia = r.transverse_inertia;
+    body.in_mount_inertial = r.in_mount_inertial;
+    out.push_back(body);
+  }
+  return out;
+}
+
+// Where the extended tree keeps the description's coordinates and its rotors' angles: P
+// as index maps, which is how a user applies it per call.
+struct ExtendedLayout {
+  std::vector<int> q_at, v_at;  // q[k] is q_ext[q_at[k]], q̇[k] is q̇_ext[v_at[k]]
+  struct RotorSlot {
+    int q = 0, v = 0;              // the rotor's angle and rate in the extended tree
+    int joint_q = 0, joint_v = 0;  // its joint's in the description's q and q̇
+    double gear_ratio = 1;
+  };
+  std::vector<RotorSlot> rotors;
+  // q_at and v_at are the identity: the description's entries are the extended ones'
+  // head (a chain: its joints first, then the rotors by decreasing mount link).
+  bool links_first = true;
+};
+
+ExtendedLayout layoutOf(const RobotDescription& robot, const geardyn_pinocchio::ExtendedTree& tree) {
+  const pin::Model& ext = tree.model;
+  ExtendedLayout out;
+  out.q_at.resize(robot.nq());
+  out.v_at.resize(robot.nv());
+  for (int i = 1; i <= robot.jointCount(); ++i) {
+    const Joint& joint = robot.joints[i - 1];
+    const pin::JointIndex id = tree.joint[i];
+    for (int k = 0; k < ext.nqs[id]; ++k) out.q_at[joint.idx_q + k] = ext.idx_qs[id] + k;
+    for (int k = 0; k < ext.nvs[id]; ++k) out.v_at[joint.idx_v + k] = ext.idx_vs[id] + k;
+  }
+  for (std::size_t k = 0; k < robot.rotors.size(); ++k) {
+    const Joint& joint = robot.joints[robot.rotors[k].joint - 1];
+    out.rotors.push_back({ext.idx_qs[tree.rotor[k]], ext.idx_vs[tree.rotor[k]], joint.idx_q, joint.idx_v,
+                          robot.rotors[k].gear_ratio});
+  }
+  for (std::size_t k = 0; k < out.q_at.size(); ++k) out.links_first = out.links_first && out.q_at[k] == int(k);
+  for (std::size_t k = 0; k < out.v_at.size(); ++k) out.links_first = out.links_first && out.v_at[k] == int(k);
+  return out;
+}
+
+// One of the three models, with what the extended tree needs besides.
+struct PeerTree {
+  pin::Model model;
+  ExtendedLayout layout;       // extended tree only
+  Eigen::MatrixXd projection;  // extended tree only: P, q̇_ext = P q̇
+};
+
+PeerTree buildTree(const RobotDescription& robot, PeerModel kind) {
+  PeerTree out;
+  if (kind != PeerModel::ExtendedTree) {
+    out.model = treeModel(robot, &Joint::augmented);
+    if (kind == PeerModel::Armature) out.model.armature = robot.armature();
+    return out;
+  }
+  geardyn_pinocchio::ExtendedTree tree = geardyn_pinocchio::extendTree(treeModel(robot, &Joint::link), rotorBodies(robot));
+  out.layout = layoutOf(robot, tree);
+  out.projection = std::move(tree.P);
+  out.model = std::move(tree.model);
+  return out;
+}
+
 struct Context {
-  Context(const RobotDescription& robot, PeerModel kind, const State& state)
-      : model(buildModel(robot, kind, layout)),
-        data(makeData(model)),
-        q(state.q),
-        dq(state.dq),
-        ddq(state.ddq),
-        tau_in(state.tau),
-        tau(state.q.size()) {
-    for (const Rotor& rotor : robot.rotors) {
-      rotor_joint.push_back(rotor.joint - 1);
-      gear_ratio.push_back(rotor.gear_ratio);
-    }
-    q_ext = Eigen::VectorXd::Zero(model.nv);
-    dq_ext = q_ext;
-    ddq_ext = q_ext;
+  Context(const RobotDescription& robot, PeerModel kind, const State& state) : Context(buildTree(robot, kind), state) {}
+
+  void setState(const State& state) {
+    q = state.q;
+    dq = state.dq;
+    ddq = state.ddq;
+    tau_in = state.tau;
   }
 
-  // τ = Pᵀ rnea_ext(P q, P q̇, P q̈): P puts q_i at joint i's place and k_r,i q_i at rotor
-  // i's (Layout).
-  const Eigen::VectorXd& extendedTree() {
-    const Eigen::Index n = q.size();
+  // q_ext = P q, q̇_ext = P q̇, q̈_ext = P q̈: each of the description's entries copied to its
+  // place (one block on a chain), each rotor's k_r times its joint's.
+  void toExtended() {
     if (layout.links_first) {
-      q_ext.head(n) = q;
-      dq_ext.head(n) = dq;
-      ddq_ext.head(n) = ddq;
+      q_ext.head(q.size()) = q;
+      dq_ext.head(dq.size()) = dq;
+      ddq_ext.head(ddq.size()) = ddq;
     } else {
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const int v = layout.link_v[i];
-        q_ext[v] = q[i];
-        dq_ext[v] = dq[i];
-        ddq_ext[v] = ddq[i];
+      for (Eigen::Index k = 0; k < q.size(); ++k) q_ext[layout.q_at[k]] = q[k];
+      for (Eigen::Index k = 0; k < dq.size(); ++k) {
+        dq_ext[layout.v_at[k]] = dq[k];
+        ddq_ext[layout.v_at[k]] = ddq[k];
       }
     }
-    for (std::size_t k = 0; k < rotor_joint.size(); ++k) {
-      const int j = rotor_joint[k], v = layout.rotor_v[k];
-      q_ext[v] = gear_ratio[k] * q[j];
-      dq_ext[v] = gear_ratio[k] * dq[j];
-      ddq_ext[v] = gear_ratio[k] * ddq[j];
+    for (const ExtendedLayout::RotorSlot& r : layout.rotors) {
+      q_ext[r.q] = r.gear_ratio * q[r.joint_q];
+      dq_ext[r.v] = r.gear_ratio * dq[r.joint_v];
+      ddq_ext[r.v] = r.gear_ratio * ddq[r.joint_v];
     }
+  }
+
+  // τ = Pᵀ rnea_ext(P q, P q̇, P q̈): what a user of the extended tree does per call, and
+  // what its benchmark times: toExtended, Pinocchio's rnea on the extended tree, and Pᵀ
+  // (each entry's row, plus k_r times its rotor's), no matrix product.
+  const Eigen::VectorXd& extendedTree() {
+    toExtended();
     const Eigen::VectorXd& tau_ext = pin::rnea(model, data, q_ext, dq_ext, ddq_ext);
     if (layout.links_first) {
-      tau = tau_ext.head(n);
+      tau = tau_ext.head(tau.size());
     } else {
-      for (Eigen::Index i = 0; i < n; ++i) tau[i] = tau_ext[layout.link_v[i]];
+      for (Eigen::Index k = 0; k < tau.size(); ++k) tau[k] = tau_ext[layout.v_at[k]];
     }
-    for (std::size_t k = 0; k < rotor_joint.size(); ++k) tau[rotor_joint[k]] += gear_ratio[k] * tau_ext[layout.rotor_v[k]];
+    for (const ExtendedLayout::RotorSlot& r : layout.rotors) tau[r.joint_v] += r.gear_ratio * tau_ext[r.v];
     return tau;
   }
 
-  Layout layout;  // filled by buildModel, so declared before model
   pin::Model model;
+  ExtendedLayout layout;
+  Eigen::MatrixXd projection;
   pin::Data data;
   Eigen::VectorXd q, dq, ddq, tau_in, tau;
   Eigen::VectorXd q_ext, dq_ext, ddq_ext;
-  std::vector<int> rotor_joint;
-  std::vector<double> gear_ratio;
+
+ private:
+  Context(PeerTree&& tree, const State& state)
+      : model(std::move(tree.model)),
+        layout(std::move(tree.layout)),
+        projection(std::move(tree.projection)),
+        data(makeData(model)),
+        tau(state.dq.size()),
+        q_ext(Eigen::VectorXd::Zero(model.nq)),
+        dq_ext(Eigen::VectorXd::Zero(model.nv)),
+        ddq_ext(Eigen::VectorXd::Zero(model.nv)) {
+    setState(state);
+  }
 };
 
 }  // namespace
@@ -222,9 +298,7 @@ std::vector<Eigen::VectorXd> inverseDynamics(const RobotDescription& robot, Peer
   if (states.empty() || !dataFits(modelVelocities(robot, kind))) return out;
   Context context(robot, kind, states.front());
   for (const State& state : states) {
-    context.q = state.q;
-    context.dq = state.dq;
-    context.ddq = state.ddq;
+    context.setState(state);
     if (kind == PeerModel::ExtendedTree) {
       out.push_back(context.extendedTree());
     } else {
@@ -239,19 +313,13 @@ std::vector<Eigen::MatrixXd> massMatrices(const RobotDescription& robot, PeerMod
   std::vector<Eigen::MatrixXd> out;
   if (states.empty() || !dataFits(modelVelocities(robot, kind))) return out;
   Context context(robot, kind, states.front());
-  const int n = robot.nv();
-  const int nv = context.model.nv;
-  // P maps q to the extended coordinates: identity on the joints, k_r on each rotor.
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(nv, n);
-  for (int i = 0; i < n; ++i) P(context.layout.link_v[i], i) = 1;
-  for (std::size_t k = 0; k < context.layout.rotor_v.size(); ++k) {
-    P(context.layout.rotor_v[k], context.rotor_joint[k]) = context.gear_ratio[k];
-  }
+  const bool extended = kind == PeerModel::ExtendedTree;
   for (const State& state : states) {
-    const Eigen::VectorXd q = P * state.q;
-    Eigen::MatrixXd M = pin::crba(context.model, context.data, q);
+    context.setState(state);
+    if (extended) context.toExtended();
+    Eigen::MatrixXd M = pin::crba(context.model, context.data, extended ? context.q_ext : context.q);
     M.triangularView<Eigen::StrictlyLower>() = M.transpose().triangularView<Eigen::StrictlyLower>();
-    out.push_back(P.transpose() * M * P);
+    out.push_back(extended ? Eigen::MatrixXd(context.projection.transpose() * M * context.projection) : M);
   }
   return out;
 }

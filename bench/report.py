@@ -7,7 +7,8 @@ Reads Google Benchmark's JSON (with --benchmark_repetitions), takes the median C
 of each benchmark over its repetitions, and prints in markdown:
   - the machine and the libraries,
   - a table of medians per robot and library/algorithm,
-  - the ratios geardyn / peer of issue 4's targets and whether each is met,
+  - the ratios geardyn / peer, and those of the targets of issue 4 (fixed bases) and
+    issue 13 (floating bases) with whether each is met,
   - a least-squares fit t = a + b n over the synthetic chains (b: ns per joint),
   - heap allocations per timed call,
   - with --previous, how much the medians moved since the previous run.
@@ -42,6 +43,7 @@ TABLES = [
         ("coriolis", "geardyn", "complete", "geardyn C(q, q̇) (complete)"),
         ("coriolis", "pinocchio", "armature", "Pinocchio computeCoriolisMatrix"),
         ("fd", "geardyn", "complete", "geardyn forwardDynamics (complete)"),
+        ("fd", "geardyn", "aba_complete", "geardyn aba (complete)"),
         ("fd", "pinocchio", "armature", "Pinocchio aba (armature)"),
         ("regressor", "geardyn", "complete", "geardyn regressor"),
     ]),
@@ -58,6 +60,19 @@ RATIOS = [
     (("crba", "geardyn", "complete"), ("crba", "pinocchio", "armature"), "B(q) / Pinocchio crba"),
     (("coriolis", "geardyn", "complete"), ("coriolis", "pinocchio", "armature"), "C / Pinocchio Coriolis"),
     (("fd", "geardyn", "complete"), ("fd", "pinocchio", "armature"), "forward dyn. / Pinocchio aba"),
+    (("fd", "geardyn", "aba_complete"), ("fd", "pinocchio", "armature"), "aba / Pinocchio aba"),
+]
+
+# The floating-base robots of issue 13's targets (bench/robots.cpp), and those targets:
+# (numerator, denominator, what, limit).
+FLOATING_ROBOTS = ("mini_cheetah", "quadruped18")
+FLOATING_TARGETS = [
+    (("rnea", "geardyn", "complete"), ("rnea", "pinocchio", "armature"),
+     "rnea complete / pinocchio::rnea (armature, free-flyer)", 0.6),
+    (("rnea", "geardyn", "complete"), ("rnea", "pinocchio", "extended_tree"),
+     "rnea complete / Pinocchio extended tree (same model)", 0.3),
+    (("fd", "geardyn", "aba_complete"), ("fd", "pinocchio", "armature"), "aba complete / pinocchio::aba (armature)", 1.0),
+    (("crba", "geardyn", "complete"), ("crba", "pinocchio", "armature"), "massMatrix complete / pinocchio::crba", 1.0),
 ]
 
 # Series of the plot: (algorithm, library, variant, label, colour, marker).
@@ -78,7 +93,7 @@ def robot_order(robot):
     match = re.fullmatch(r"chain(\d+)", robot)
     if match:
         return (1, int(match.group(1)), robot)
-    fixed = {"elbow": 0, "puma560": 1, "panda": 2}
+    fixed = {"elbow": 0, "puma560": 1, "panda": 2, "mini_cheetah": 3, "quadruped18": 4}
     return (0, fixed.get(robot, 9), robot)
 
 
@@ -128,6 +143,12 @@ def fmt_time(ns):
     if ns >= 100:
         return f"{ns:.0f}"
     return f"{ns:.1f}"
+
+
+def fmt_time_with_unit(ns):
+    """fmt_time with "ns" where fmt_time leaves the unit out."""
+    text = fmt_time(ns)
+    return text if ns is None or ns >= 1e4 else f"{text} ns"
 
 
 def fmt_ratio(value):
@@ -212,6 +233,15 @@ def report(context, runs, previous_runs=None):
         f"{len(spreads)} benchmarks" if spreads else "- no benchmarks")
     out.append("\n".join(machine) + "\n")
 
+    # main.cpp describes each robot in the context; a floating base's n is its nv, 6 + joints.
+    floating = {key[len("robot."):] for key, value in context.items()
+                if key.startswith("robot.") and "floating base" in str(value)}
+
+    def dof_text(robot, dof):
+        if dof is None:
+            return "?"
+        return f"{int(dof)} (6 + {int(dof) - 6})" if robot in floating else f"{int(dof)}"
+
     missing = []
     for title, spec in TABLES:
         columns = [c for c in spec if any((c[0], c[1], c[2], r) in med for r in robots)]
@@ -222,9 +252,12 @@ def report(context, runs, previous_runs=None):
         rows = []
         for robot in robots:
             dof = next((runs[k]["dof"] for k in runs if k[3] == robot and runs[k]["dof"] is not None), None)
-            rows.append([robot, f"{int(dof)}" if dof is not None else "?"] +
-                        [fmt_time(get(c[0], c[1], c[2], robot)) for c in columns])
+            rows.append([robot, dof_text(robot, dof)] + [fmt_time(get(c[0], c[1], c[2], robot)) for c in columns])
         out.append(table(["robot", "n"] + [c[3] for c in columns], rows) + "\n")
+    shown_floating = [robot for robot in robots if robot in floating]
+    if shown_floating:
+        out.append(f"n is the number of velocities; on a floating base ({', '.join(shown_floating)}) the "
+                   "free-flyer's 6 plus one per joint. KDL has no floating base: '–'.\n")
     if missing:
         out.append("Not in this run: " + ", ".join(missing) +
                    " (not in geardyn yet, or a peer not found at configure time, or too large for it).\n")
@@ -262,7 +295,7 @@ def report(context, runs, previous_runs=None):
         r = ratio((algorithm, "geardyn", "complete"), (algorithm, "pinocchio", "armature"), "panda")
         note = "not measured: geardyn has none yet" if r is None else verdict(r, 0.8)
         peer = get(algorithm, "pinocchio", "armature", "panda")
-        targets.append([f"panda: {name} / {peer_name}" + (f" ({fmt_time(peer)} ns)" if peer else ""), "≤ 0.8",
+        targets.append([f"panda: {name} / {peer_name}" + (f" ({fmt_time_with_unit(peer)})" if peer else ""), "≤ 0.8",
                         fmt_with_error((algorithm, "geardyn", "complete"), (algorithm, "pinocchio", "armature"),
                                        "panda") if r is not None else "–", note])
     r = ratio(("regressor", "geardyn", "complete"), ("rnea", "geardyn", "complete"), "panda")
@@ -276,6 +309,19 @@ def report(context, runs, previous_runs=None):
                     f"{len(allocating)} benchmark{'s allocate' if len(allocating) > 1 else ' allocates'}",
                     "met" if not geardyn_allocating else "MISSED (geardyn allocates)"])
     out.append(table(["target", "limit", "measured", ""], targets) + "\n")
+    floating_rows = []
+    for robot in FLOATING_ROBOTS:
+        if robot not in robots:
+            continue
+        for numerator, denominator, what, limit in FLOATING_TARGETS:
+            peer = get(*denominator, robot)
+            floating_rows.append([f"{robot}: {what}" + (f" ({fmt_time_with_unit(peer)})" if peer else ""),
+                                  f"≤ {limit:g}",
+                                  fmt_with_error(numerator, denominator, robot),
+                                  verdict(ratio(numerator, denominator, robot), limit)])
+    if floating_rows:
+        out.append("## Targets of issue 13 (floating bases)\n")
+        out.append(table(["target", "limit", "measured", ""], floating_rows) + "\n")
     out.append("± is the standard error of a ratio of medians, estimated from the repetitions' interquartile "
                "ranges: on a shared, loaded machine a verdict within about twice that of its limit is not "
                "settled by one run.\n")
@@ -297,10 +343,13 @@ def report(context, runs, previous_runs=None):
         rows.append([label, f"{points[0][0]}–{points[-1][0]}",
                      f"{result[1]:.1f}" if result else "–", f"{result[0]:.0f}" if result else "–",
                      f"{result[2]:.4f}" if result else "–", flat_text])
-    out.append(table(["library", "chains n", "fit: ns per joint (b)", "fit: ns fixed (a)", "R²",
-                      f"time/n, n = {FLAT_FROM}..{FLAT_TO}: ns (spread)"], rows) + "\n")
-    out.append("Least squares t = a + b·n over the synthetic chains' medians (ordinary, so the long chains "
-               "dominate b).\n")
+    if rows:
+        out.append(table(["library", "chains n", "fit: ns per joint (b)", "fit: ns fixed (a)", "R²",
+                          f"time/n, n = {FLAT_FROM}..{FLAT_TO}: ns (spread)"], rows) + "\n")
+        out.append("Least squares t = a + b·n over the synthetic chains' medians (ordinary, so the long chains "
+                   "dominate b).\n")
+    else:
+        out.append("No synthetic chain in this run.\n")
 
     if previous_runs:
         changes = []

@@ -1,5 +1,6 @@
 // The robots of geardyn-bench, as geardyn Models: the bundled elbow and PUMA 560, a 7-DoF
-// Panda with synthetic rotors, and synthetic chains of n = 1..512 joints.
+// Panda with synthetic rotors, two floating-base robots (the bundled Mini Cheetah and a
+// synthetic 18-DoF quadruped), and synthetic chains of n = 1..512 joints.
 #include "geardyn_side.hpp"
 
 #include <geardyn/geardyn.hpp>
@@ -206,18 +207,129 @@ Model<double> syntheticChain(int n) {
   return builder.build();
 }
 
+// ---- A synthetic quadruped ----------------------------------------------------------------
+//
+// 18 velocities: a free-flyer trunk and four legs (FR, FL, HR, HL; side signs s_x = ±1 front
+// or hind, s_y = ±1 left or right) of three revolute joints, ab/ad (axis x), hip (axis y)
+// and knee (axis y), in that order, a leg after the other (depth first), seed 20250
+// (std::mt19937), 16.5 kg in all. Trunk: mass U(5, 10) kg, the inertia of a
+// box of U(0.35, 0.45) × U(0.15, 0.22) × U(0.08, 0.12) m about its centre of mass
+// U(-0.02, 0.02)³. Ab/ad joints at (s_x U(0.17, 0.22), s_y U(0.04, 0.06), 0) in the trunk;
+// hip joints at (0, s_y U(0.06, 0.09), 0) in the ab/ad link; knee joints at (0, 0, -l_thigh)
+// in the thigh, l_thigh, l_shank ∈ U(0.2, 0.25) m; no joint frame turned. Links (mass,
+// centre of mass, box sides): ab/ad U(0.5, 1) kg at (0, s_y U(0.02, 0.05), 0) ± 0.01,
+// U(0.05, 0.1)³; thigh U(0.6, 1.2) kg at (0, -s_y U(0.01, 0.03), -U(0.02, 0.05)) ± 0.01,
+// U(0.03, 0.05) × U(0.03, 0.05) × l_thigh; shank U(0.1, 0.3) kg at (0, 0, -U(0.3, 0.5)
+// l_shank), U(0.015, 0.03)² × l_shank; each box turned by rpy ∈ U(-0.2, 0.2)³ rad, which
+// gives its inertia products. Every joint has a rotor, k_r ∈ U(6, 10), I_m ∈ U(4, 15)·1e-5
+// kg m², I_t = I_m · U(0.5, 0.7), mass U(0.05, 0.3) kg (added to its mount): the ab/ad and
+// hip rotors on the trunk (link 1), where the base's rotation turns them, the ab/ad rotor
+// on its joint's axis U(0.04, 0.07) m inboard of it, the hip rotor about the trunk's y
+// through the ab/ad joint's origin; the knee rotor on the ab/ad link, the thigh's parent
+// and not the knee's (a foreign mount), about y on the hip axis, s_y U(0.02, 0.04) m
+// outboard of the hip joint, as a knee motor coaxial with the hip drives the knee through
+// a linkage (the bundled Mini Cheetah has its knee rotors on the hip axis too, but on the
+// thigh).
+
+Model<double> syntheticQuadruped() {
+  std::mt19937 rng(20250u);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  // x, y, z drawn in this order (the arguments of one call are not).
+  auto uniformVector = [&](const Vector3d& lo, const Vector3d& hi) {
+    Vector3d v;
+    for (int a = 0; a < 3; ++a) v[a] = uniform(lo[a], hi[a]);
+    return v;
+  };
+  auto box = [&](double mass, const Vector3d& sides, const Vector3d& com) {
+    Inertial<double> inertial;
+    inertial.mass = mass;
+    inertial.com = com;
+    const Vector3d squares = sides.cwiseAbs2();
+    const Vector3d principal = mass / 12.0 * (Vector3d::Constant(squares.sum()) - squares);
+    const Vector3d rpy = uniformVector(Vector3d::Constant(-0.2), Vector3d::Constant(0.2));
+    const Matrix3d R = Placement<double>::fromXyzRpy(Vector3d::Zero(), rpy).rotation;
+    inertial.inertia = R * principal.asDiagonal() * R.transpose();
+    inertial.inertia = 0.5 * (inertial.inertia + inertial.inertia.transpose()).eval();
+    return inertial;
+  };
+  auto rotor = [&](int mount, const Vector3d& center, const Vector3d& axis) {
+    geardyn::Rotor<double> r;
+    r.gear_ratio = uniform(6, 10);
+    r.axial_inertia = uniform(4e-5, 15e-5);
+    r.transverse_inertia = r.axial_inertia * uniform(0.5, 0.7);
+    r.mass = uniform(0.05, 0.3);
+    r.mount = mount;
+    r.center = center;
+    r.axis = axis;
+    return r;
+  };
+  auto at = [](const Vector3d& xyz) { return Placement<double>::fromXyzRpy(xyz, Vector3d::Zero()); };
+  const Vector3d jitter = Vector3d::Constant(0.01);
+
+  ModelBuilder<double> builder("universe");
+  const double trunk_mass = uniform(5, 10);
+  const Vector3d trunk_sides = uniformVector(Vector3d(0.35, 0.15, 0.08), Vector3d(0.45, 0.22, 0.12));
+  const Vector3d trunk_com = uniformVector(Vector3d::Constant(-0.02), Vector3d::Constant(0.02));
+  const int trunk = builder.addFloatingBase(box(trunk_mass, trunk_sides, trunk_com), "root_joint", "trunk");
+  const struct {
+    const char* name;
+    double sx, sy;
+  } legs[4] = {{"FR", 1, -1}, {"FL", 1, 1}, {"HR", -1, -1}, {"HL", -1, 1}};
+  for (const auto& leg : legs) {
+    const std::string prefix = leg.name;
+    const double sx = leg.sx, sy = leg.sy;
+    const double abad_x = uniform(0.17, 0.22), abad_y = uniform(0.04, 0.06);
+    const Vector3d abad_origin(sx * abad_x, sy * abad_y, 0);
+    const double abad_mass = uniform(0.5, 1.0);
+    const Vector3d abad_sides = uniformVector(Vector3d::Constant(0.05), Vector3d::Constant(0.1));
+    const double abad_com_y = uniform(0.02, 0.05);
+    const Vector3d abad_com = Vector3d(0, sy * abad_com_y, 0) + uniformVector(-jitter, jitter);
+    const int abad = builder.addJoint(JointType::Revolute, trunk, at(abad_origin), Vector3d::UnitX(),
+                                      box(abad_mass, abad_sides, abad_com), prefix + "_abad_joint", prefix + "_abad");
+
+    const Vector3d hip_origin(0, sy * uniform(0.06, 0.09), 0);
+    const double thigh_length = uniform(0.2, 0.25), thigh_mass = uniform(0.6, 1.2);
+    const double thigh_width = uniform(0.03, 0.05), thigh_depth = uniform(0.03, 0.05);
+    const double thigh_com_y = uniform(0.01, 0.03), thigh_com_z = uniform(0.02, 0.05);
+    const Vector3d thigh_com = Vector3d(0, -sy * thigh_com_y, -thigh_com_z) + uniformVector(-jitter, jitter);
+    const int hip = builder.addJoint(JointType::Revolute, abad, at(hip_origin), Vector3d::UnitY(),
+                                     box(thigh_mass, Vector3d(thigh_width, thigh_depth, thigh_length), thigh_com),
+                                     prefix + "_hip_joint", prefix + "_thigh");
+
+    const double shank_length = uniform(0.2, 0.25), shank_mass = uniform(0.1, 0.3);
+    const double shank_width = uniform(0.015, 0.03), shank_depth = uniform(0.015, 0.03);
+    const Vector3d shank_com(0, 0, -uniform(0.3, 0.5) * shank_length);
+    const int knee = builder.addJoint(JointType::Revolute, hip, at(Vector3d(0, 0, -thigh_length)), Vector3d::UnitY(),
+                                      box(shank_mass, Vector3d(shank_width, shank_depth, shank_length), shank_com),
+                                      prefix + "_knee_joint", prefix + "_shank");
+
+    const Vector3d abad_rotor_center = abad_origin - Vector3d(sx * uniform(0.04, 0.07), 0, 0);
+    builder.setRotor(abad, rotor(trunk, abad_rotor_center, Vector3d::UnitX()));
+    builder.setRotor(hip, rotor(trunk, abad_origin, Vector3d::UnitY()));
+    const Vector3d knee_rotor_center = hip_origin + Vector3d(0, sy * uniform(0.02, 0.04), 0);
+    builder.setRotor(knee, rotor(abad, knee_rotor_center, Vector3d::UnitY()));
+  }
+  return builder.build();
+}
+
 }  // namespace
 
 RobotDescription describe(const Model<double>& model, const std::string& name) {
   RobotDescription out;
   out.name = name;
   out.gravity = model.gravity();
-  const int n = model.nv();
+  const int n = model.jointCount();
   for (int i = 1; i <= n; ++i) {
     Joint joint;
     joint.name = model.jointName(i);
     joint.parent = model.parent(i);
-    joint.prismatic = model.jointType(i) == JointType::Prismatic;
+    switch (model.jointType(i)) {
+      case JointType::Revolute: joint.kind = JointKind::Revolute; break;
+      case JointType::Prismatic: joint.kind = JointKind::Prismatic; break;
+      case JointType::FreeFlyer: joint.kind = JointKind::FreeFlyer; break;
+    }
+    joint.idx_q = model.coordinates(i).idx_q;
+    joint.idx_v = model.coordinates(i).idx_v;
     joint.rotation = model.placement(i).rotation;
     joint.translation = model.placement(i).translation;
     joint.axis = model.axis(i);
@@ -226,9 +338,9 @@ RobotDescription describe(const Model<double>& model, const std::string& name) {
     joint.augmented.com = augmented.com;
     joint.augmented.inertia_com = augmented.inertia_com;
     const Inertial<double>& link = model.linkInertial(i);
-    joint.extended.mass = link.mass;
-    joint.extended.com = link.com;
-    joint.extended.inertia_com = link.inertia;
+    joint.link.mass = link.mass;
+    joint.link.com = link.com;
+    joint.link.inertia_com = link.inertia;
     out.joints.push_back(joint);
   }
   for (int i = 1; i <= n; ++i) {
@@ -241,14 +353,15 @@ RobotDescription describe(const Model<double>& model, const std::string& name) {
     r.transverse_inertia = rotor->transverse_inertia;
     r.mass = rotor->mass;
     r.mount = rotor->mount;
+    r.in_mount_inertial = rotor->rigid_body_in_mount_inertial;
     r.center = *rotor->center;
     r.axis = *rotor->axis;
-    // A massless rotor already counted in its mount's inertial (mass and I_t are then 0):
-    // in the extended tree its body carries I_m z zᵀ, so the mount link gives it back.
-    if (rotor->rigid_body_in_mount_inertial && r.mount > 0) {
-      out.joints[r.mount - 1].extended.inertia_com -= r.inertia();
-    }
     out.rotors.push_back(r);
+  }
+  if (out.nq() != model.nq() || out.nv() != model.nv()) {
+    throw std::logic_error("describe: " + name + " has nq = " + std::to_string(model.nq()) + ", nv = " +
+                           std::to_string(model.nv()) + ", its description " + std::to_string(out.nq()) + ", " +
+                           std::to_string(out.nv()));
   }
   return out;
 }
@@ -269,7 +382,7 @@ std::vector<Robot> makeRobots(const RobotOptions& options, std::ostream& log) {
     add(stem, path + " (geardyn::urdf::loadFile)", geardyn::urdf::loadFile(path));
   }
 #else
-  log << "geardyn-bench: built without geardyn::urdf: the bundled elbow and puma560 are skipped\n";
+  log << "geardyn-bench: built without geardyn::urdf: the bundled elbow, puma560 and mini_cheetah are skipped\n";
 #endif
 
   bool panda_from_urdf = false;
@@ -287,6 +400,25 @@ std::vector<Robot> makeRobots(const RobotOptions& options, std::ostream& log) {
     add("panda", "Panda arm typed in (example-robot-data's panda.urdf values, robots.cpp); synthetic rotors",
         withPandaRotors(pandaArmTypedIn()));
   }
+
+#ifdef GEARDYN_BENCH_WITH_URDF
+  const std::string cheetah = options.models_dir + "/mini_cheetah.urdf";
+  if (options.models_dir.empty() || !readable(cheetah)) {
+    log << "geardyn-bench: " << cheetah << " not found: mini_cheetah skipped (--models-dir=DIR)\n";
+  } else {
+    geardyn::urdf::LoadOptions floating;
+    floating.floating_base = true;
+    geardyn::urdf::LoadReport report;
+    add("mini_cheetah", cheetah + " (geardyn::urdf::loadFile, floating_base: free-flyer root_joint)",
+        geardyn::urdf::loadFile(cheetah, floating, &report));
+    // Its four thigh inertias, as published, violate the triangle inequality
+    // (docs/models.md): the loader warns, and the benchmark takes them as they are.
+    log << "geardyn-bench: mini_cheetah: " << report.warnings.size()
+        << " loader warning(s) not shown (4 expected: the thigh inertias)\n";
+  }
+#endif
+  add("quadruped18", "synthetic quadruped, free-flyer + 4 legs x 3 joints, seed 20250 (robots.cpp)",
+      syntheticQuadruped());
 
   for (int n : options.chain_lengths) {
     add("chain" + std::to_string(n), "synthetic chain, seed " + std::to_string(20240 + n) + " (robots.cpp)",
