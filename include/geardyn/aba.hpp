@@ -270,7 +270,7 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
     v = spatial::motionToChild(data.rotation[i], data.translation[i], w.velocity[joint.parent]) + joint_motion;  // (A6)
     w.bias_acceleration[i] = spatial::crossMotion<Scalar>(v, joint_motion);
 
-    w.inertia[i] = joint.body.matrix();
+    joint.body.writeMatrix(w.inertia[i]);
     Vector6<Scalar>& p = w.bias_force[i];
     p = spatial::crossForce<Scalar>(v, joint.body * v);  // (A7)
     ports.clear(i);

@@ -72,8 +72,13 @@ void forwardPass(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::Ma
   for (int i = 1; i <= model.jointCount(); ++i) {
     const JointRecord<Scalar>& joint = joints[i];
     const int parent = joint.parent;
-    const auto S_i = S.middleCols(joint.idx_v, joint.nv);
-    work.velocity.col(i) = work.velocity.col(parent) + S_i * dq.segment(joint.idx_v, joint.nv);
+    // v_i = v_λ(i) + S_i q̇_i (fixed-size products: a dynamic one costs more than it computes).
+    if (joint.type == JointType::FreeFlyer) {
+      work.velocity.col(i) =
+          work.velocity.col(parent) + S.template middleCols<6>(joint.idx_v) * dq.template segment<6>(joint.idx_v);
+    } else {
+      work.velocity.col(i) = work.velocity.col(parent) + S.col(joint.idx_v) * dq[joint.idx_v];
+    }
     for (int c = joint.idx_v; c < joint.idx_v + joint.nv; ++c) {
       work.axis_rate.col(c) = spatial::crossMotion<Scalar>(work.velocity.col(i), S.col(c));
     }
@@ -132,13 +137,14 @@ template <class Scalar> void addOffParentSpin(const Model<Scalar>& model, Data<S
     if (mount == 0 || joints[rotor.joint].parent == mount) continue;
     const Vector3<Scalar> z = data.world[mount].rotation * rotor.axis;
     const Vector3<Scalar> g = work.velocity.col(mount).template tail<3>().cross(z);
-    for (int l = mount; l > 0; l = joints[l].parent) {
-      for (int a = joints[l].idx_v; a < joints[l].idx_v + joints[l].nv; ++a) {
-        const Scalar along = Scalar(0.5) * rotor.spin_inertia * g.dot(S.col(a).template tail<3>());
-        C(a, rotor.idx_v) += along;
-        C(rotor.idx_v, a) += along + rotor.spin_inertia * z.dot(work.axis_rate.col(a).template tail<3>());
-      }
-    }
+    const Vector3<Scalar> half_spin_g = (Scalar(0.5) * rotor.spin_inertia) * g;
+    const Vector3<Scalar> spin_z = rotor.spin_inertia * z;
+    forEachAncestorRun(joints, mount, [&](int begin, int length) {
+      const auto along = half_spin_g.transpose().lazyProduct(S.middleRows(3, 3).middleCols(begin, length));
+      C.col(rotor.idx_v).segment(begin, length) += along.transpose();
+      C.row(rotor.idx_v).segment(begin, length) +=
+          along + spin_z.transpose().lazyProduct(work.axis_rate.middleRows(3, 3).middleCols(begin, length));
+    });
   }
 }
 
@@ -168,17 +174,21 @@ template <class Scalar> void backwardPass(const Model<Scalar>& model, Data<Scala
       Vector6<Scalar> IS = body * S_c;
       Vector3<Scalar> BtS = coupling.transpose() * S_angular + f.cross(S_c.template head<3>());
 
-      C.col(c).segment(first, count).noalias() += S.middleCols(first, count).transpose() * F;
+      if (count == 1) {
+        C(c, c) += S_c.dot(F);
+      } else {
+        C.col(c).segment(first, count).noalias() += S.middleCols(first, count).transpose().lazyProduct(F);
+      }
       // Rotor k on the parent: C_ak += ½ s g·S_a,ω and C_ka += ½ s g·S_a,ω + s z·Ṡ_a,ω.
       F.template tail<3>() += work.spin_moment.col(k);
       BtS += work.spin_moment.col(k);
       IS.template tail<3>() += work.spin_momentum.col(k);
-      for (int l = joint.parent; l > 0; l = joints[l].parent) {
-        for (int a = joints[l].idx_v; a < joints[l].idx_v + joints[l].nv; ++a) {
-          C(a, c) += S.col(a).dot(F);
-          C(c, a) += IS.dot(work.axis_rate.col(a)) + BtS.dot(S.col(a).template tail<3>());
-        }
-      }
+      forEachAncestorRun(joints, joint.parent, [&](int begin, int length) {
+        C.col(c).segment(begin, length).noalias() += S.middleCols(begin, length).transpose().lazyProduct(F);
+        C.row(c).segment(begin, length).noalias() +=
+            IS.transpose().lazyProduct(work.axis_rate.middleCols(begin, length)) +
+            BtS.transpose().lazyProduct(S.middleRows(3, 3).middleCols(begin, length));
+      });
     }
     if (joint.parent > 0) {
       work.body[joint.parent] += body;

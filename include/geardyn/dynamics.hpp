@@ -70,7 +70,7 @@ const MatrixX<Scalar>& massMatrix(const Model<Scalar>& model, Data<Scalar>& data
     // S_jᵀ times it.
     const Placement<Scalar>& pose = data.world[i];
     Vector6<Scalar> momentum =
-        spatial::forceToParent(pose.rotation, pose.translation, composite * detail::localMotion(joint));
+        spatial::forceToParent(pose.rotation, pose.translation, detail::unitMomentum(joint, composite));
     // In the complete model rotor i's spin momentum k_r,i I_m,i z_m joins the moment from
     // its mount M on: B_il = k_r,i I_m,i z_mᵀ J_M,l for each column l that turns M (eq 23).
     const detail::RotorRecord<Scalar>* rotor = joint.rotor >= 0 ? &rotors[joint.rotor] : nullptr;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace geardyn {
 namespace detail {
@@ -136,6 +137,37 @@ template <class Scalar> Vector6<Scalar> localMotion(const JointRecord<Scalar>& j
   return S;
 }
 
+/// I S_i for a joint of one velocity, the momentum of a body of inertia I (about the
+/// origin of frame i) moving with joint i at unit rate: [a × h; Î a] revolute, [m a; h × a]
+/// prismatic, with the axis's column picks of timesAxis.
+template <class Scalar>
+GEARDYN_INLINE Vector6<Scalar> unitMomentum(const JointRecord<Scalar>& joint, const spatial::Inertia<Scalar>& I) {
+  Vector6<Scalar> out;
+  if (joint.type == JointType::Prismatic) {
+    out.template head<3>() = I.mass * joint.axis;
+    out.template tail<3>() = I.first_moment.cross(joint.axis);
+  } else {
+    out.template head<3>() = joint.axis.cross(I.first_moment);
+    out.template tail<3>() = timesAxis(joint, I.rotational);
+  }
+  return out;
+}
+
+/// Walks from link `link` to the base over runs of consecutive joints, each the parent of
+/// the next (a chain is one run), calling visit(begin, length) with each run's velocity
+/// columns [begin, begin + length): the ancestors' columns in a few contiguous blocks, for
+/// block products instead of column loops.
+template <class Scalar, class Visit>
+void forEachAncestorRun(const std::vector<JointRecord<Scalar>>& joints, int link, Visit visit) {
+  for (int last = link; last > 0;) {
+    int first = last;
+    while (first > 1 && joints[first].parent == first - 1) --first;
+    const int begin = joints[first].idx_v;
+    visit(begin, joints[last].idx_v + joints[last].nv - begin);
+    last = joints[first].parent;
+  }
+}
+
 /// What placeLinks fills besides data.rotation and data.translation.
 enum Placements : unsigned {
   kLocal = 0,
@@ -164,22 +196,26 @@ void placeLinks(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::Mat
     pose.translation.noalias() = parent.rotation * data.translation[i];
     pose.translation += parent.translation;
     if ((what & kSubspaces) != kSubspaces) continue;
-    auto S = data.motion_subspace.middleCols(joint.idx_v, joint.nv);
+    auto S = data.motion_subspace.col(joint.idx_v);
     switch (joint.type) {
       case JointType::Revolute: {
         const Vector3<Scalar> axis = timesAxis(joint, pose.rotation);
-        S.col(0) << pose.translation.cross(axis), axis;
+        S.template head<3>() = pose.translation.cross(axis);
+        S.template tail<3>() = axis;
         break;
       }
       case JointType::Prismatic:
-        S.col(0) << timesAxis(joint, pose.rotation), Vector3<Scalar>::Zero();
+        S.template head<3>() = timesAxis(joint, pose.rotation);
+        S.template tail<3>().setZero();
         break;
-      case JointType::FreeFlyer:
-        for (int k = 0; k < 3; ++k) {
-          S.col(k) << pose.rotation.col(k), Vector3<Scalar>::Zero();
-          S.col(3 + k) << pose.translation.cross(pose.rotation.col(k)), pose.rotation.col(k);
-        }
+      case JointType::FreeFlyer: {
+        auto trunk = data.motion_subspace.template middleCols<6>(joint.idx_v);
+        trunk.template topLeftCorner<3, 3>() = pose.rotation;
+        trunk.template bottomLeftCorner<3, 3>().setZero();
+        for (int k = 0; k < 3; ++k) trunk.col(3 + k).template head<3>() = pose.translation.cross(pose.rotation.col(k));
+        trunk.template bottomRightCorner<3, 3>() = pose.rotation;
         break;
+      }
     }
   }
 }

@@ -80,7 +80,7 @@ Vector6<Scalar> forceToChild(const Matrix3<Scalar>& R, const Vector3<Scalar>& r,
 
 /// R S Rᵀ for a symmetric S, from T = S Rᵀ: the six entries R_aᵀ T_b on and above the
 /// diagonal (R_a row a of R, T_b column b of T), mirrored: 45 multiplications, not 54.
-template <class Scalar> Matrix3<Scalar> rotateSymmetric(const Matrix3<Scalar>& R, const Matrix3<Scalar>& S) {
+template <class Scalar> GEARDYN_INLINE Matrix3<Scalar> rotateSymmetric(const Matrix3<Scalar>& R, const Matrix3<Scalar>& S) {
   Matrix3<Scalar> T;
   T.noalias() = S * R.transpose();
   Matrix3<Scalar> rotated;
@@ -111,17 +111,22 @@ template <class Scalar> struct Inertia {
 
   Matrix6<Scalar> matrix() const {
     Matrix6<Scalar> I;
+    writeMatrix(I);
+    return I;
+  }
+
+  /// matrix(), written into I in place.
+  void writeMatrix(Matrix6<Scalar>& I) const {
     const Matrix3<Scalar> H = skew(first_moment);
     I.template topLeftCorner<3, 3>() = mass * Matrix3<Scalar>::Identity();
     I.template topRightCorner<3, 3>() = H.transpose();
     I.template bottomLeftCorner<3, 3>() = H;
     I.template bottomRightCorner<3, 3>() = rotational;
-    return I;
   }
 
   /// The same body seen in frame λ, where this frame is placed by (R, r): h' = m r + R h,
   /// Î' = R Î Rᵀ + 2 (rᵀw) 1 − r wᵀ − w rᵀ with w = m r / 2 + R h (Huygens–Steiner).
-  Inertia toParent(const Matrix3<Scalar>& R, const Vector3<Scalar>& r) const {
+  GEARDYN_INLINE Inertia toParent(const Matrix3<Scalar>& R, const Vector3<Scalar>& r) const {
     const Vector3<Scalar> Rh = R * first_moment;
     const Vector3<Scalar> w = (Scalar(0.5) * mass) * r + Rh;
     Inertia out;
@@ -134,7 +139,7 @@ template <class Scalar> struct Inertia {
     return out;
   }
 
-  Inertia& operator+=(const Inertia& other) {
+  GEARDYN_INLINE Inertia& operator+=(const Inertia& other) {
     mass += other.mass;
     first_moment += other.first_moment;
     rotational += other.rotational;

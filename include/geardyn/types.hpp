@@ -12,6 +12,12 @@
 #include <string>
 #include <type_traits>
 
+/// Marks a few small helpers of the recursions for inlining into their loops, where g++ 12
+/// -O3 otherwise calls them out of line (bench/README.md, "Traps"). Used sparingly: forcing
+/// more of them inline makes g++ stop inlining Eigen's own small functions in the larger
+/// loops (aba became 40 % slower when every spatial helper was).
+#define GEARDYN_INLINE EIGEN_ALWAYS_INLINE
+
 namespace geardyn {
 
 template <class Scalar> using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
