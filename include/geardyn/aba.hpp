@@ -275,9 +275,10 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
     p = spatial::crossForce<Scalar>(v, joint.body * v);  // (A7)
     ports.clear(i);
     for (int k = joint.carried_begin; complete && k < joint.carried_end; ++k) {
+      const RotorRecord<Scalar>& rotor = rotors[k];
       // The gyroscopic moment of rotor j spinning on link i: k_j I_m,j q̇_j ω_i × z_j (A8).
-      p.template tail<3>() += (rotors[k].spin_inertia * dq[rotors[k].idx_v]) * v.template tail<3>().cross(rotors[k].axis);
-      ports.addSpin(i, rotors[k]);
+      p.template tail<3>() += (rotor.spin_inertia * dq[rotor.idx_v]) * v.template tail<3>().cross(rotor.axis);
+      ports.addSpin(i, rotor);
     }
     if (external) p -= external->col(i - 1);
   }

@@ -180,8 +180,9 @@ enum Placements : unsigned {
 /// The forward kinematics pass of every algorithm, i = 1..n: frame i placed in its
 /// parent's frame (data.rotation[i], data.translation[i]) and, as `what` asks, in the world
 /// (data.world[i]) with joint i's motion subspace there, data.motion_subspace's columns
-/// idx_v..idx_v+nv: [p × a; a] for a revolute axis a through the origin p of frame i, [a; 0] for a prismatic one, and for a free-flyer the trunk's
-/// six unit motions [R e_k; 0], [p × R e_k; R e_k] (about the world's origin, in its axes).
+/// idx_v..idx_v+nv: [p × a; a] for a revolute axis a through the origin p of frame i,
+/// [a; 0] for a prismatic one, and for a free-flyer the trunk's six unit motions [R e_k; 0],
+/// [p × R e_k; R e_k] (about the world's origin, in its axes).
 template <class Scalar, class Q>
 void placeLinks(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q, unsigned what) {
   const auto& joints = model.jointRecords();
