@@ -38,6 +38,19 @@ Eigen::VectorXd localGravityVectorAt(const RefRobot& robot, const Eigen::VectorX
   return localGravityVector<double>(robot, q0, phi);
 }
 
+// dB[k] = ∂B/∂x_k for the n seeded variables x of an AutoDiff n × n matrix B. An entry that
+// never met x carries an empty derivative vector: its partials are 0.
+std::vector<Eigen::MatrixXd> partialSlices(const MatrixX<JointSpaceScalar>& B, Eigen::Index n) {
+  std::vector<Eigen::MatrixXd> dB(static_cast<std::size_t>(n), Eigen::MatrixXd::Zero(n, n));
+  for (Eigen::Index a = 0; a < n; ++a) {
+    for (Eigen::Index b = 0; b < n; ++b) {
+      const Eigen::VectorXd& d = B(a, b).derivatives();
+      for (Eigen::Index k = 0; k < d.size(); ++k) dB[static_cast<std::size_t>(k)](a, b) = d(k);
+    }
+  }
+  return dB;
+}
+
 // B_phi(phi) (localMassMatrix) with phi seeded for Eigen::AutoDiffScalar<Eigen::VectorXd>,
 // at phi = 0.
 std::vector<Eigen::MatrixXd> localMassMatrixPartialsAt(const RefRobot& robot, const Eigen::VectorXd& q0,
@@ -49,14 +62,7 @@ std::vector<Eigen::MatrixXd> localMassMatrixPartialsAt(const RefRobot& robot, co
   for (Eigen::Index k = 0; k < q0.size(); ++k) q0_ad(k) = JointSpaceScalar(q0(k));
   for (Eigen::Index k = 0; k < n; ++k) phi(k) = JointSpaceScalar(0.0, static_cast<int>(n), static_cast<int>(k));
   const MatrixX<JointSpaceScalar> B = localMassMatrix<JointSpaceScalar>(robot, q0_ad, phi, mode);
-  std::vector<Eigen::MatrixXd> dB(static_cast<std::size_t>(n), Eigen::MatrixXd::Zero(n, n));
-  for (Eigen::Index a = 0; a < n; ++a) {
-    for (Eigen::Index b = 0; b < n; ++b) {
-      const Eigen::VectorXd& d = B(a, b).derivatives();
-      for (Eigen::Index k = 0; k < d.size(); ++k) dB[static_cast<std::size_t>(k)](a, b) = d(k);
-    }
-  }
-  return dB;
+  return partialSlices(B, n);
 }
 
 std::vector<BodyMotion<double>> bodyMotionsAt(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
@@ -152,15 +158,7 @@ std::vector<Eigen::MatrixXd> massMatrixPartials(const RefRobot& robot, const Eig
   detail::VectorX<JointSpaceScalar> q_ad(n);
   for (Eigen::Index k = 0; k < n; ++k) q_ad(k) = JointSpaceScalar(q(k), static_cast<int>(n), static_cast<int>(k));
   const detail::MatrixX<JointSpaceScalar> B = massMatrix<JointSpaceScalar>(robot, q_ad, mode);
-  std::vector<Eigen::MatrixXd> dB(static_cast<std::size_t>(n), Eigen::MatrixXd::Zero(n, n));
-  for (Eigen::Index a = 0; a < n; ++a) {
-    for (Eigen::Index b = 0; b < n; ++b) {
-      // An entry that never met q carries an empty derivative vector: its partials are 0.
-      const Eigen::VectorXd& d = B(a, b).derivatives();
-      for (Eigen::Index k = 0; k < d.size(); ++k) dB[static_cast<std::size_t>(k)](a, b) = d(k);
-    }
-  }
-  return dB;
+  return detail::partialSlices(B, n);
 }
 
 // Coriolis and centrifugal matrix C(q, qd) (the paper's H), eq (17):
