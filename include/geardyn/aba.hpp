@@ -76,6 +76,7 @@ template <class Scalar> class Ports {
 
   /// Joint i's row in each other port open at link i: U_h = K_hᵀ S (+ L_h,own).
   void setJointRows(int i, const Vector6<Scalar>& S) {
+    if (!active_) return;
     const int own = ownSlot(i);
     const auto K = coupling(i);
     const auto L = inertia(i);
@@ -90,6 +91,7 @@ template <class Scalar> class Ports {
   /// (A10) The ports' part of reducing joint i: K_h −= U D⁻¹ U_h, b_h += U_h D⁻¹ u,
   /// L_hg −= U_h D⁻¹ U_g.
   void reduce(int i, const Vector6<Scalar>& U_over_D, const Scalar& u, const Scalar& D_inverse) {
+    if (!active_) return;
     auto K = coupling(i);
     auto L = inertia(i);
     auto b = bias(i);
@@ -106,6 +108,7 @@ template <class Scalar> class Ports {
 
   /// Folds link i's velocity-product acceleration c_i into the ports' bias: b_h += K_hᵀ c.
   void foldBias(int i, const Vector6<Scalar>& c) {
+    if (!active_) return;
     const auto K = coupling(i);
     auto b = bias(i);
     for (int h = 0; h < count(i); ++h) {
@@ -118,7 +121,34 @@ template <class Scalar> class Ports {
   /// i's equation: [I^A S; U_h; D], −u + Uᵀc.
   void carryToParent(int i, int parent, const Matrix3<Scalar>& R, const Vector3<Scalar>& t, const Vector6<Scalar>& U,
                      const Vector6<Scalar>& c, const Scalar& u, const Scalar& D) {
-    if (!active_) return;
+    if (active_) carryBlocksToParent(i, parent, R, t, U, c, u, D);
+  }
+
+  /// (A13) At the link where a port's two ends meet, its equation holds in full: its q̈ is
+  /// eliminated from the link's articulated inertia and bias force (pass 2) ...
+  void close(int link, Matrix6<Scalar>& articulated_inertia, Vector6<Scalar>& bias_force) {
+    if (active_) eliminateClosing(link, articulated_inertia, bias_force);
+  }
+
+  /// ... and solved, once the link's acceleration a is known (pass 3).
+  void solve(int link, const Vector6<Scalar>& a) {
+    if (active_) solveClosing(link, a);
+  }
+
+  /// Σ_h U_h q̈_h over the ports open at link i that go on to its parent (pass 3, A11).
+  Scalar jointRowsTimesAccelerations(int i) const {
+    Scalar sum(0);
+    for (int h = 0; h < count(i); ++h) {
+      if (carried(i, h)) sum += w_.port_U[first(i) + h] * acceleration(first(i) + h);
+    }
+    return sum;
+  }
+
+ private:
+  // The bodies of carryToParent, close and solve, out of the passes' way when no port is
+  // active (the check above stays inline).
+  void carryBlocksToParent(int i, int parent, const Matrix3<Scalar>& R, const Vector3<Scalar>& t,
+                           const Vector6<Scalar>& U, const Vector6<Scalar>& c, const Scalar& u, const Scalar& D) {
     const auto K = coupling(i);
     const auto L = inertia(i);
     const auto b = bias(i);
@@ -148,10 +178,7 @@ template <class Scalar> class Ports {
     }
   }
 
-  /// (A13) At the link where a port's two ends meet, its equation holds in full: its q̈ is
-  /// eliminated from the link's articulated inertia and bias force (pass 2) ...
-  void close(int link, Matrix6<Scalar>& articulated_inertia, Vector6<Scalar>& bias_force) {
-    if (!active_) return;
+  void eliminateClosing(int link, Matrix6<Scalar>& articulated_inertia, Vector6<Scalar>& bias_force) {
     auto K = coupling(link);
     auto L = inertia(link);
     auto b = bias(link);
@@ -173,9 +200,7 @@ template <class Scalar> class Ports {
     }
   }
 
-  /// ... and solved, once the link's acceleration a is known (pass 3).
-  void solve(int link, const Vector6<Scalar>& a) {
-    if (!active_) return;
+  void solveClosing(int link, const Vector6<Scalar>& a) {
     const auto K = coupling(link);
     const auto L = inertia(link);
     const auto b = bias(link);
@@ -189,16 +214,6 @@ template <class Scalar> class Ports {
     }
   }
 
-  /// Σ_h U_h q̈_h over the ports open at link i that go on to its parent (pass 3, A11).
-  Scalar jointRowsTimesAccelerations(int i) const {
-    Scalar sum(0);
-    for (int h = 0; h < count(i); ++h) {
-      if (carried(i, h)) sum += w_.port_U[first(i) + h] * acceleration(first(i) + h);
-    }
-    return sum;
-  }
-
- private:
   int first(int link) const { return w_.ports_begin[link]; }
   int count(int link) const { return active_ ? w_.ports_begin[link + 1] - w_.ports_begin[link] : 0; }
   int ownSlot(int i) const { return active_ ? w_.own_slot[i] : -1; }

@@ -184,10 +184,10 @@ template <class Scalar> void backwardPass(const Model<Scalar>& model, Data<Scala
       BtS += work.spin_moment.col(k);
       IS.template tail<3>() += work.spin_momentum.col(k);
       forEachAncestorRun(joints, joint.parent, [&](int begin, int length) {
-        C.col(c).segment(begin, length).noalias() += S.middleCols(begin, length).transpose().lazyProduct(F);
-        C.row(c).segment(begin, length).noalias() +=
-            IS.transpose().lazyProduct(work.axis_rate.middleCols(begin, length)) +
-            BtS.transpose().lazyProduct(S.middleRows(3, 3).middleCols(begin, length));
+        for (int a = begin; a < begin + length; ++a) {
+          C(a, c) += S.col(a).dot(F);
+          C(c, a) += IS.dot(work.axis_rate.col(a)) + BtS.dot(S.col(a).template tail<3>());
+        }
       });
     }
     if (joint.parent > 0) {

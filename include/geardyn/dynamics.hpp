@@ -84,8 +84,8 @@ const MatrixX<Scalar>& massMatrix(const Model<Scalar>& model, Data<Scalar>& data
         momentum.template tail<3>() += rotor->spin_inertia * (data.world[last].rotation * rotor->axis);
         spin_added = true;
       }
-      int first = last;
-      while (first > 1 && joints[first].parent == first - 1 && !(spin && first - 1 == rotor->mount)) --first;
+      int first = joints[last].run_first;
+      if (spin && first <= rotor->mount && rotor->mount < last) first = rotor->mount + 1;
       const int begin = joints[first].idx_v, length = joints[last].idx_v + joints[last].nv - begin;
       auto entries = B.col(column).segment(begin, length);
       entries.noalias() = S.middleCols(begin, length).transpose().lazyProduct(momentum);

@@ -160,8 +160,7 @@ GEARDYN_INLINE Vector6<Scalar> unitMomentum(const JointRecord<Scalar>& joint, co
 template <class Scalar, class Visit>
 void forEachAncestorRun(const std::vector<JointRecord<Scalar>>& joints, int link, Visit visit) {
   for (int last = link; last > 0;) {
-    int first = last;
-    while (first > 1 && joints[first].parent == first - 1) --first;
+    const int first = joints[last].run_first;
     const int begin = joints[first].idx_v;
     visit(begin, joints[last].idx_v + joints[last].nv - begin);
     last = joints[first].parent;

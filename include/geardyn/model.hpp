@@ -33,6 +33,9 @@ template <class Scalar> struct JointRecord {
   AxisKind axis_kind = AxisKind::General;
   JointType type = JointType::Revolute;
   int parent = 0;
+  /// The first joint of the run ending at i: run_first..i are consecutive, each the parent
+  /// of the next (1 for every joint of a chain). An ancestor walk visits a run at a time.
+  int run_first = 0;
   int idx_q = 0, idx_v = 0, nv = 1;   ///< coordinates(i)
   spatial::Inertia<Scalar> body;      ///< augmentedLink(i): m, m p_C, Î about the origin of frame i
   int rotor = -1;                     ///< joint i's entry in Model::rotorRecords(), -1 without a rotor
@@ -272,6 +275,7 @@ template <class Scalar> class Model {
       }
       record.type = joint.type;
       record.parent = joint.parent;
+      record.run_first = i > 1 && joint.parent == i - 1 ? records_[i - 1].run_first : i;
       record.idx_q = joint.coordinates.idx_q;
       record.idx_v = joint.coordinates.idx_v;
       record.nv = joint.coordinates.nv;
