@@ -166,8 +166,6 @@ const MatrixX<Scalar>& regressor(const Model<Scalar>& model, Data<Scalar>& data,
     // [v; w] its motion S_c seen at the origin p_i of frame i, in frame i: w = a and
     // v = a × (p_i − p_j) for a revolute axis a through p_j, w = 0 and v = a for a prismatic
     // one (for a joint i of one velocity, a is joint i's axis in frame i and p_i lies on it).
-    // A rotor s carried by link i adds its spin moment k_r,s (q̈_s z_m + q̇_s ω_i × z_m) per
-    // unit I_m,s (eq 38's last terms) to every share that turns (w ≠ 0).
     const Matrix3<Scalar> to_frame_i = world.rotation.transpose();
     for (int j = i; j > 0; j = joints[j].parent) {
       for (int c = joints[j].idx_v; c < joints[j].idx_v + joints[j].nv; ++c) {
@@ -185,14 +183,19 @@ const MatrixX<Scalar>& regressor(const Model<Scalar>& model, Data<Scalar>& data,
         row.template segment<3>(1) = G.transpose() * v + ddp.cross(w);
         if (!turns) continue;
         row.template segment<6>(4) = inertia_moment.transpose() * w;
-        if (rotor_model != RotorModel::Complete) continue;
-        for (int k = joint.carried_begin; k < joint.carried_end; ++k) {
-          const detail::RotorRecord<Scalar>& rotor = rotors[k];
-          const Vector3<Scalar> moment =
-              rotor.gear_ratio * (ddq[rotor.idx_v] * rotor.axis + dq[rotor.idx_v] * omega.cross(rotor.axis));
-          Y(c, parameterIndex(rotor.joint, Parameter::RotorInertia)) += w.dot(moment);
-        }
       }
+    }
+    // A rotor s carried by link i: its spin moment k_r,s (q̈_s z_m + q̇_s ω_i × z_m) per unit
+    // I_m,s (eq 38's last terms), in the world, shared by every column of i and its
+    // ancestors as S_c,ωᵀ times it (zero for the columns that do not turn).
+    for (int k = joint.carried_begin; rotor_model == RotorModel::Complete && k < joint.carried_end; ++k) {
+      const detail::RotorRecord<Scalar>& rotor = rotors[k];
+      const Vector3<Scalar> moment = world.rotation * (rotor.gear_ratio * (ddq[rotor.idx_v] * rotor.axis +
+                                                                           dq[rotor.idx_v] * omega.cross(rotor.axis)));
+      auto column = Y.col(parameterIndex(rotor.joint, Parameter::RotorInertia));
+      detail::forEachAncestorRun(joints, i, [&](int begin, int length) {
+        for (int c = begin; c < begin + length; ++c) column[c] += S.col(c).template tail<3>().dot(moment);
+      });
     }
   }
 
