@@ -86,6 +86,13 @@ add_library(geardyn_reference STATIC reference/lagrange.cpp)
 target_link_libraries(geardyn_reference PUBLIC Eigen3::Eigen)
 target_include_directories(geardyn_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 geardyn_test_compile_options(geardyn_reference)
+# ./run sanitize compiles the oracle without the sanitizers: it is test code that uses no
+# geardyn code (Eigen only), and its AutoDiff over dynamic vectors, under ASan's checks,
+# took most of the sanitized tests' time and a long compile, checking nothing of geardyn.
+option(GEARDYN_UNINSTRUMENTED_REFERENCE "Compile the Lagrange oracle without -fsanitize (the sanitizer trees)" OFF)
+if(GEARDYN_UNINSTRUMENTED_REFERENCE)
+  target_compile_options(geardyn_reference PRIVATE -fno-sanitize=all)
+endif()
 
 # Counts the heap allocations of its whole executable (it interposes malloc): alone.
 geardyn_add_test(allocation_test allocation_test.cpp)
