@@ -90,8 +90,11 @@ geardyn_test_compile_options(geardyn_reference)
 # geardyn code (Eigen only), and its AutoDiff over dynamic vectors, under ASan's checks,
 # took most of the sanitized tests' time and a long compile, checking nothing of geardyn.
 option(GEARDYN_UNINSTRUMENTED_REFERENCE "Compile the Lagrange oracle without -fsanitize (the sanitizer trees)" OFF)
+# Eigen's heap blocks must stay the instrumented code's (Eigen/src/Core/util/Memory.h: under
+# ASan its own aligned allocator, not malloc), as both free each other's.
 if(GEARDYN_UNINSTRUMENTED_REFERENCE)
   target_compile_options(geardyn_reference PRIVATE -fno-sanitize=all)
+  target_compile_definitions(geardyn_reference PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=0)
 endif()
 
 # Counts the heap allocations of its whole executable (it interposes malloc): alone.

@@ -50,10 +50,7 @@ template <class Scalar> class Ports {
 
   /// Link `link`'s port blocks set to zero (pass 1; the base before pass 2).
   void clear(int link) {
-    if (!active_) return;
-    coupling(link).setZero();
-    inertia(link).setZero();
-    bias(link).setZero();
+    if (active_) clearBlocks(link);
   }
 
   /// (A12) Rotor j carried by link i off its joint's parent: its spin couples q̈_j to link
@@ -145,8 +142,14 @@ template <class Scalar> class Ports {
   }
 
  private:
-  // The bodies of carryToParent, close and solve, out of the passes' way when no port is
-  // active (the check above stays inline).
+  // The bodies of clear, carryToParent, close and solve, out of the passes' way when no
+  // port is active (the check stays inline).
+  void clearBlocks(int link) {
+    coupling(link).setZero();
+    inertia(link).setZero();
+    bias(link).setZero();
+  }
+
   void carryBlocksToParent(int i, int parent, const Matrix3<Scalar>& R, const Vector3<Scalar>& t,
                            const Vector6<Scalar>& U, const Vector6<Scalar>& c, const Scalar& u, const Scalar& D) {
     const auto K = coupling(i);
@@ -379,9 +382,9 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
       if (!ports.opens(i)) {
         ddq[joint.idx_v] = (w.u[i] - w.U[i].dot(a) - ports.jointRowsTimesAccelerations(i)) * w.D_inverse[i];
       }
-      // a_i += S_i q̈_i: along the axis, angular for a revolute joint, linear for a prismatic.
-      auto along_axis = joint.type == JointType::Revolute ? a.template tail<3>() : a.template head<3>();
-      along_axis += ddq[joint.idx_v] * joint.axis;
+      // a_i += S_i q̈_i, as one 6-vector: the next link reads a_i at once, and a 3-vector
+      // update of either half would keep that load waiting for the store.
+      a += localMotion(joint) * ddq[joint.idx_v];
     }
     ports.solve(i, a);
   }

@@ -140,10 +140,11 @@ template <class Scalar> void addOffParentSpin(const Model<Scalar>& model, Data<S
     const Vector3<Scalar> half_spin_g = (Scalar(0.5) * rotor.spin_inertia) * g;
     const Vector3<Scalar> spin_z = rotor.spin_inertia * z;
     forEachAncestorRun(joints, mount, [&](int begin, int length) {
-      const auto along = half_spin_g.transpose().lazyProduct(S.middleRows(3, 3).middleCols(begin, length));
-      C.col(rotor.idx_v).segment(begin, length) += along.transpose();
-      C.row(rotor.idx_v).segment(begin, length) +=
-          along + spin_z.transpose().lazyProduct(work.axis_rate.middleRows(3, 3).middleCols(begin, length));
+      for (int a = begin; a < begin + length; ++a) {
+        const Scalar along = half_spin_g.dot(S.col(a).template tail<3>());
+        C(a, rotor.idx_v) += along;
+        C(rotor.idx_v, a) += along + spin_z.dot(work.axis_rate.col(a).template tail<3>());
+      }
     });
   }
 }
