@@ -32,10 +32,19 @@ function(geardyn_bench_warnings target)
 endfunction()
 geardyn_bench_warnings(geardyn-bench)
 
+# geardyn-instructions: one algorithm on one of the same robots, called N times, for
+# bench/count_instructions (instructions per call under callgrind: no timing noise).
+add_executable(geardyn-instructions instructions.cpp robots.cpp)
+target_compile_features(geardyn-instructions PRIVATE cxx_std_17)
+target_link_libraries(geardyn-instructions PRIVATE geardyn::geardyn)
+geardyn_bench_warnings(geardyn-instructions)
+
 if(TARGET geardyn::urdf)
-  target_link_libraries(geardyn-bench PRIVATE geardyn::urdf)
-  target_compile_definitions(geardyn-bench PRIVATE GEARDYN_BENCH_WITH_URDF
-    "GEARDYN_BENCH_MODELS_DIR=\"${PROJECT_SOURCE_DIR}/examples/models\"")
+  foreach(target geardyn-bench geardyn-instructions)
+    target_link_libraries(${target} PRIVATE geardyn::urdf)
+    target_compile_definitions(${target} PRIVATE GEARDYN_BENCH_WITH_URDF
+      "GEARDYN_BENCH_MODELS_DIR=\"${PROJECT_SOURCE_DIR}/examples/models\"")
+  endforeach()
 endif()
 
 # ---- Where python3 sees the pin wheel and example-robot-data --------------------------
