@@ -382,9 +382,9 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
       if (!ports.opens(i)) {
         ddq[joint.idx_v] = (w.u[i] - w.U[i].dot(a) - ports.jointRowsTimesAccelerations(i)) * w.D_inverse[i];
       }
-      // a_i += S_i q̈_i, as one 6-vector: the next link reads a_i at once, and a 3-vector
-      // update of either half would keep that load waiting for the store.
-      a += localMotion(joint) * ddq[joint.idx_v];
+      // a_i += S_i q̈_i: along the axis, angular for a revolute joint, linear for a prismatic.
+      auto along_axis = joint.type == JointType::Revolute ? a.template tail<3>() : a.template head<3>();
+      along_axis += ddq[joint.idx_v] * joint.axis;
     }
     ports.solve(i, a);
   }

@@ -379,11 +379,23 @@ class Loader {
     }
   }
 
+  // Where joint `name` (as urdfdom read it) stands among the document's <joint>s (as
+  // TinyXML2 read them). Names that the two parsers read apart are refused by name.
+  int documentOrder(const std::string& name) const {
+    const auto found = document_order_.find(name);
+    if (found == document_order_.end()) {
+      throw Error({{diagnostics_.source(), 0,
+                    "joint '" + name + "': urdfdom reads this joint's name differently from the document (bytes "
+                    "that are not valid UTF-8 or XML in its name attribute?)"}});
+    }
+    return found->second;
+  }
+
   void visit(const ::urdf::Link& link) {
     const LinkPlace parent_place = places_.at(link.name);
     std::vector<std::shared_ptr<::urdf::Joint>> children = link.child_joints;
     std::sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
-      return document_order_.at(a->name) < document_order_.at(b->name);
+      return documentOrder(a->name) < documentOrder(b->name);
     });
     for (const auto& joint : children) {
       const Placement<double> placement = parent_place.placement * toPlacement(joint->parent_to_joint_origin_transform);
