@@ -7,11 +7,13 @@
 
 #include <geardyn/geardyn.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #ifndef GEARDYN_BENCH_MODELS_DIR
 #define GEARDYN_BENCH_MODELS_DIR ""
@@ -37,17 +39,21 @@ int main(int argc, char** argv) {
     std::mt19937 rng(1);
     const Eigen::VectorXd q0 = geardyn::randomConfiguration(model, rng);
     Eigen::VectorXd q = q0, v = Eigen::VectorXd::Random(model.nv()), a = Eigen::VectorXd::Random(model.nv());
+    const std::vector<std::string> algorithms{"rnea", "massMatrix", "coriolisMatrix", "aba", "regressor"};
+    const auto chosen = std::find(algorithms.begin(), algorithms.end(), algorithm) - algorithms.begin();
+    if (chosen == static_cast<long>(algorithms.size())) {
+      std::cerr << "geardyn-instructions: unknown algorithm '" << algorithm << "'\n";
+      return 2;
+    }
     double sink = 0;
     for (long k = 0; k < calls; ++k) {
       q[k % model.nv()] += 1e-9;
-      if (algorithm == "rnea") sink += geardyn::rnea(model, data, q, v, a)[0];
-      else if (algorithm == "massMatrix") sink += geardyn::massMatrix(model, data, q)(0, 0);
-      else if (algorithm == "coriolisMatrix") sink += geardyn::coriolisMatrix(model, data, q, v)(0, 0);
-      else if (algorithm == "aba") sink += geardyn::aba(model, data, q, v, a)[0];
-      else if (algorithm == "regressor") sink += geardyn::regressor(model, data, q, v, a)(0, 0);
-      else {
-        std::cerr << "geardyn-instructions: unknown algorithm '" << algorithm << "'\n";
-        return 2;
+      switch (chosen) {
+        case 0: sink += geardyn::rnea(model, data, q, v, a)[0]; break;
+        case 1: sink += geardyn::massMatrix(model, data, q)(0, 0); break;
+        case 2: sink += geardyn::coriolisMatrix(model, data, q, v)(0, 0); break;
+        case 3: sink += geardyn::aba(model, data, q, v, a)[0]; break;
+        default: sink += geardyn::regressor(model, data, q, v, a)(0, 0); break;
       }
     }
     std::cout << sink << "\n";
