@@ -52,10 +52,19 @@ endfunction()
 # unit_test.<Suite>.<Test> (`ctest -R 'unit_test\.Aba\.'`). GEARDYN_UNITY_TESTS=OFF
 # compiles the files one by one, for editing one of them.
 option(GEARDYN_UNITY_TESTS "Compile the unit tests as unity batches" ON)
+# ./run sanitize compiles the oracle without the sanitizers: it is test code that uses no
+# geardyn code (Eigen only), and its AutoDiff over dynamic vectors, under ASan's checks,
+# took most of the sanitized tests' time and a long compile, checking nothing of geardyn.
+# Its self-test (reference/reference_selftest.cpp), which runs the oracle alone, is then
+# left out of unit_test too.
+option(GEARDYN_UNINSTRUMENTED_REFERENCE "Compile the Lagrange oracle without -fsanitize (the sanitizer trees)" OFF)
 set(unit_test_dynamics aba_test.cpp coriolis_test.cpp regressor_test.cpp dynamics_test.cpp
   properties_test.cpp frames_test.cpp)
 set(unit_test_models limits_test.cpp rnea_reference_test.cpp elbow_test.cpp validation_test.cpp
-  floating_test.cpp reference/reference_selftest.cpp)
+  floating_test.cpp)
+if(NOT GEARDYN_UNINSTRUMENTED_REFERENCE)
+  list(APPEND unit_test_models reference/reference_selftest.cpp)
+endif()
 geardyn_add_test(unit_test ${unit_test_dynamics})
 if(TARGET geardyn::urdf)
   list(APPEND unit_test_models urdf_test.cpp)
@@ -86,10 +95,6 @@ add_library(geardyn_reference STATIC reference/lagrange.cpp)
 target_link_libraries(geardyn_reference PUBLIC Eigen3::Eigen)
 target_include_directories(geardyn_reference PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 geardyn_test_compile_options(geardyn_reference)
-# ./run sanitize compiles the oracle without the sanitizers: it is test code that uses no
-# geardyn code (Eigen only), and its AutoDiff over dynamic vectors, under ASan's checks,
-# took most of the sanitized tests' time and a long compile, checking nothing of geardyn.
-option(GEARDYN_UNINSTRUMENTED_REFERENCE "Compile the Lagrange oracle without -fsanitize (the sanitizer trees)" OFF)
 # Eigen's heap blocks must stay the instrumented code's (Eigen/src/Core/util/Memory.h: under
 # ASan its own aligned allocator, not malloc), as both free each other's.
 if(GEARDYN_UNINSTRUMENTED_REFERENCE)

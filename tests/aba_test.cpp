@@ -27,7 +27,7 @@ using geardyn::RotorModel;
 using geardyn_test::RefMode;
 using geardyn_test::RefRobot;
 
-constexpr int kRandomModels = 120;
+const int kRandomModels = geardyn_test::randomModels(120);
 constexpr double kTolerance = 1e-9;
 const RefMode kModes[] = {RefMode::Complete, RefMode::Approximate, RefMode::Rigid};
 
@@ -139,9 +139,9 @@ TEST(Aba, EqualsLagrangeForwardDynamics) {
     }
   }
   // The models exercise what the test claims, and the coupling is well above tolerance.
-  EXPECT_GT(prismatic, 50);
-  EXPECT_GT(trees, 50);
-  EXPECT_GT(across, 100);
+  EXPECT_GT(prismatic, kRandomModels * 2 / 5);
+  EXPECT_GT(trees, kRandomModels * 2 / 5);
+  EXPECT_GT(across, kRandomModels * 4 / 5);
   EXPECT_GT(coupled, kRandomModels / 2);
   std::cout << "largest relative error against the Lagrange model " << worst << "\n";
 }
@@ -149,7 +149,7 @@ TEST(Aba, EqualsLagrangeForwardDynamics) {
 TEST(Aba, EqualsTheMassMatrixPaths) {
   // Against B from n rnea columns and against forwardDynamics (massMatrix + Cholesky);
   // rotors on any link.
-  for (int index = 0; index < 40; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(40); ++index) {
     const RandomCase c = randomCase(index, 0.5);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -168,7 +168,7 @@ TEST(Aba, EqualsTheMassMatrixPaths) {
 }
 
 TEST(Aba, InvertsRneaWithExternalWrenches) {
-  for (int index = 0; index < 40; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(40); ++index) {
     const RandomCase c = randomCase(index, 0.5);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -189,7 +189,7 @@ TEST(Aba, InvertsRneaWithExternalWrenches) {
 TEST(Aba, RotorsOnAnyLink) {
   // Rotors on random links (foreign_mount_probability 0.7): above the parent, on the
   // driven link, below it, on another branch, on the base. Exact through the ports.
-  constexpr int kModels = 2 * kRandomModels;
+  const int kModels = 2 * kRandomModels;
   int kinds[7] = {}, meet_at_base = 0;
   double worst = 0;
   for (int index = 0; index < kModels; ++index) {
@@ -222,12 +222,12 @@ TEST(Aba, RotorsOnAnyLink) {
           << ddq.transpose() << "\n Lagrange: " << expected.transpose();
     }
   }
-  EXPECT_GT(kinds[int(Mount::Base)], 30);
-  EXPECT_GT(kinds[int(Mount::DrivenLink)], 30);
-  EXPECT_GT(kinds[int(Mount::AboveParent)], 30);
-  EXPECT_GT(kinds[int(Mount::Below)], 30);
-  EXPECT_GT(kinds[int(Mount::OtherBranch)], 30);
-  EXPECT_GT(meet_at_base, 10);
+  EXPECT_GT(kinds[int(Mount::Base)], kModels / 8);
+  EXPECT_GT(kinds[int(Mount::DrivenLink)], kModels / 8);
+  EXPECT_GT(kinds[int(Mount::AboveParent)], kModels / 8);
+  EXPECT_GT(kinds[int(Mount::Below)], kModels / 8);
+  EXPECT_GT(kinds[int(Mount::OtherBranch)], kModels / 8);
+  EXPECT_GT(meet_at_base, kModels / 24);
   std::cout << "rotors on the parent " << kinds[int(Mount::Parent)] << ", the base " << kinds[int(Mount::Base)]
             << ", the driven link " << kinds[int(Mount::DrivenLink)] << ", above the parent "
             << kinds[int(Mount::AboveParent)] << ", below " << kinds[int(Mount::Below)] << ", another branch "
@@ -241,7 +241,7 @@ TEST(Aba, RotorsOnAnyLink) {
 TEST(Aba, PumaLikeWristMotorsOnTheForearm) {
   // As in the bundled PUMA 560: motor 3 on link 1, motors 4, 5, 6 on link 3 (the wrist
   // motors drive their joints through shafts). Random geometry, three states each.
-  for (int index = 0; index < 20; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(20); ++index) {
     std::mt19937 rng(700 + index);
     geardyn_test::RandomRobotOptions options;
     options.dof = 6;
@@ -371,7 +371,7 @@ TEST(Aba, SizesAreChecked) {
 }
 
 TEST(Aba, FloatAgreesWithDouble) {
-  for (int index = 0; index < 20; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(20); ++index) {
     const RandomCase c = randomCase(index, 0.0);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     const geardyn::Model<float> model_f = model.cast<float>();

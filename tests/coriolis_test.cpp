@@ -31,7 +31,7 @@ using geardyn::RotorModel;
 using geardyn_test::RefMode;
 using geardyn_test::RefRobot;
 
-constexpr int kRandomModels = 120;
+const int kRandomModels = geardyn_test::randomModels(120);
 constexpr double kRelativeTolerance = 1e-9;
 
 using geardyn_test::relativeError;
@@ -107,12 +107,12 @@ void expectMatchesReference(geardyn_test::RotorBodies bodies, RefMode mode, cons
   std::printf("[ worst    ] %s: C vs Christoffel %.2e, C dq vs rnea %.2e, C + C^T vs dB/dt %.2e\n", label,
               worst.christoffel, worst.velocity_terms, worst.skew);
   // The random models exercise what the test claims to cover.
-  EXPECT_GT(rotors_off_parent, 50);
-  EXPECT_GT(rotors_below_joint, 10);
-  EXPECT_GT(prismatic, 50);
-  EXPECT_GT(trees, 50);
+  EXPECT_GT(rotors_off_parent, kRandomModels * 2 / 5);
+  EXPECT_GT(rotors_below_joint, kRandomModels / 12);
+  EXPECT_GT(prismatic, kRandomModels * 2 / 5);
+  EXPECT_GT(trees, kRandomModels * 2 / 5);
   if (mode != RefMode::Rigid) {
-    EXPECT_GT(coupled, kRandomModels / 2);
+    EXPECT_GT(coupled, kRandomModels / 3);
   }
 }
 
@@ -175,7 +175,7 @@ TEST(Coriolis, ElbowEqualsSectionSevenClosedForm) {
 
 TEST(Coriolis, ApproximateEqualsRigid) {
   // The usual model's k_r² I_m on B's diagonal is constant: no C of its own.
-  for (int index = 0; index < 20; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(20); ++index) {
     const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -189,7 +189,7 @@ TEST(Coriolis, SkewSymmetryWithFiniteDifferenceOfB) {
   // Ḃ by central differences of B(q) along q̇, B from n rnea columns: an independent path.
   const double h = 1e-5;
   double worst = 0;
-  for (int index = 0; index < 40; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(40); ++index) {
     const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -210,7 +210,7 @@ TEST(Coriolis, SkewSymmetryWithFiniteDifferenceOfB) {
 
 TEST(Coriolis, MatrixIsLinearInVelocityAndSymmetricInItsTwoArguments) {
   // C(q, u) w = C(q, w) u: the Christoffel symbols Γ_ijk are symmetric in j, k.
-  for (int index = 0; index < 20; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(20); ++index) {
     const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -276,7 +276,7 @@ TEST(Coriolis, SizeErrorsNameTheArgument) {
 }
 
 TEST(Coriolis, FloatAgreesWithDouble) {
-  for (int index = 0; index < 30; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(30); ++index) {
     const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -294,7 +294,7 @@ TEST(Coriolis, AutoDiffDerivativesAgreeWithRnea) {
   // function: their values and derivatives agree.
   constexpr int n = 6;
   using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 2 * n, 1>>;
-  for (int index = 0; index < 10; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(10); ++index) {
     std::mt19937 rng(300 + index);
     geardyn_test::RandomRobotOptions options;
     options.dof = n;

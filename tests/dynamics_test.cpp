@@ -18,7 +18,7 @@ using geardyn_test::RefMode;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-constexpr int kRandomModels = 120;
+const int kRandomModels = geardyn_test::randomModels(120);
 
 using geardyn_test::RandomCase;
 
@@ -51,7 +51,7 @@ TEST(Dynamics, MassMatrixEqualsLagrange) {
 }
 
 TEST(Dynamics, MassMatrixIsSymmetricPositiveDefinite) {
-  for (int index = 0; index < 30; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(30); ++index) {
     const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -113,7 +113,7 @@ TEST(Dynamics, EnergiesEqualLagrange) {
 }
 
 TEST(Dynamics, ApproximateDiffersFromCompleteByTheCouplingAndIsRigidPlusArmature) {
-  for (int index = 0; index < 40; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(40); ++index) {
     const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -148,7 +148,7 @@ TEST(Dynamics, SizesAreChecked) {
 
 // τ = 0 under gravity: T + U stays constant. RK4 at h = 1 ms over 2 s.
 TEST(Energy, ConservedUnderGravityWithoutTorques) {
-  for (int index = 0; index < 6; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(6); ++index) {
     std::mt19937 rng(400 + index);
     geardyn_test::RandomRobotOptions options;
     options.dof = 3 + index;

@@ -25,7 +25,7 @@ using geardyn_test::RandomCase;
 using geardyn_test::RefMode;
 using geardyn_test::relativeError;
 
-constexpr int kRandomModels = 100;
+const int kRandomModels = geardyn_test::randomModels(100);
 constexpr double kTolerance = 1e-9;
 const RefMode kModes[] = {RefMode::Complete, RefMode::Approximate, RefMode::Rigid};
 
@@ -83,8 +83,8 @@ TEST(Floating, InverseDynamicsEqualsLagrange) {
       foreign_rotors += model.rotor(i)->mount != 1 && model.rotor(i)->mount != model.parent(i);
     }
   }
-  EXPECT_GT(trunk_rotors, 50) << "the interesting case: rotors in the trunk";
-  EXPECT_GT(foreign_rotors, 50);
+  EXPECT_GT(trunk_rotors, kRandomModels / 2) << "the interesting case: rotors in the trunk";
+  EXPECT_GT(foreign_rotors, kRandomModels / 2);
 }
 
 TEST(Floating, MassAndCoriolisMatricesEqualLagrange) {
@@ -129,7 +129,7 @@ TEST(Floating, ForwardDynamicsInvertsInverseDynamics) {
 }
 
 TEST(Floating, ExternalWrenchesActOnTheTrunkAndTheLinks) {
-  for (int index = 0; index < 20; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(20); ++index) {
     const RandomCase c = randomCase(index, geardyn_test::Third::Torque);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -176,7 +176,7 @@ TEST(Floating, RegressorTimesParametersIsRnea) {
 
 TEST(Floating, IntegrateAndDifferenceMatchTheOracle) {
   std::mt19937 rng(11);
-  for (int index = 0; index < 30; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(30); ++index) {
     const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     const VectorXd delta = geardyn_test::randomVector(rng, model.nv(), 1.5);

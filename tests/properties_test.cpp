@@ -38,7 +38,7 @@ VectorXd rneaOf(const geardyn::Model<double>& model, const RandomCase& c, RotorM
 }
 
 TEST(Limits, ZeroRotorInertiaGivesTheClassicalRnea) {
-  for (int index = 0; index < 40; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(40); ++index) {
     RandomCase c = randomCase(index);
     for (auto& joint : c.robot.joints) joint.rotor_axial = 0.0;
     const VectorXd classical = rneaOf(geardyn_test::toModel(c.robot, RotorBodies::LumpedWithoutRotors), c,
@@ -51,7 +51,7 @@ TEST(Limits, ZeroRotorInertiaGivesTheClassicalRnea) {
 }
 
 TEST(Limits, RigidModelIsTheModelWithoutMotorData) {
-  for (int index = 0; index < 40; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(40); ++index) {
     const RandomCase c = randomCase(index);
     const VectorXd without_motors = rneaOf(geardyn_test::toModel(c.robot, RotorBodies::LumpedWithoutRotors), c,
                                            RotorModel::Complete);
@@ -60,7 +60,7 @@ TEST(Limits, RigidModelIsTheModelWithoutMotorData) {
 }
 
 TEST(Limits, ApproximateIsRigidPlusReflectedInertiaOnTheDiagonal) {
-  for (int index = 0; index < 40; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(40); ++index) {
     const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     VectorXd reflected = VectorXd::Zero(model.nv());
@@ -80,7 +80,7 @@ double kineticEnergy(const geardyn::Model<double>& model, const VectorXd& q, con
 
 TEST(PowerBalance, JointPowerEqualsRateOfKineticEnergy) {
   // Along q(t) = q0 + a sin(w t) + b t: q̇ᵀ(τ − g(q)) = dT/dt (central differences).
-  for (int index = 0; index < 20; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(20); ++index) {
     const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -150,7 +150,7 @@ TEST(AutoDiff, DerivativesEqualCentralDifferences) {
   constexpr int n = 6;
   using Derivatives = Eigen::Matrix<double, 2 * n, 1>;
   using AD = Eigen::AutoDiffScalar<Derivatives>;
-  for (int index = 0; index < 10; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(10); ++index) {
     const RandomCase c = randomCase(index, n);
     const auto model = geardyn_test::toModel(c.robot);
     const auto model_ad = model.cast<AD>();
@@ -183,7 +183,7 @@ TEST(AutoDiff, DerivativesEqualCentralDifferences) {
 }
 
 TEST(Float, AgreesWithDouble) {
-  for (int index = 0; index < 30; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(30); ++index) {
     const RandomCase c = randomCase(index);
     const auto model = geardyn_test::toModel(c.robot);
     const auto model_float = model.cast<float>();

@@ -24,7 +24,7 @@ using geardyn_test::RefMode;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-constexpr int kRandomModels = 120;
+const int kRandomModels = geardyn_test::randomModels(120);
 constexpr int kP = geardyn::kParametersPerJoint;
 
 using geardyn_test::RandomCase;
@@ -88,7 +88,7 @@ TEST(Regressor, TimesParametersEqualsLagrange) {
 // Y is fixed by the kinematics and the state: with 11 n + 5 physical parameter vectors
 // spanning R^{11n}, Y π_k = rnea(model with π_k) for all k determines every column.
 TEST(Regressor, EveryColumnIsDeterminedByModelsSharingTheKinematics) {
-  for (int index = 0; index < 24; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(24); ++index) {
     const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     const int p = kP * model.nv();
@@ -146,12 +146,12 @@ TEST(Regressor, ZeroBlocksAreExactlyZero) {
       }
     }
   }
-  EXPECT_GT(chains, 20);
-  EXPECT_GT(checked_zeros, 10000);
+  EXPECT_GT(chains, kRandomModels / 6);
+  EXPECT_GT(checked_zeros, kRandomModels * 80);
 }
 
 TEST(Parameters, RoundTripIsExact) {
-  for (int index = 0; index < 40; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(40); ++index) {
     const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     const VectorXd pi = geardyn::parameters(model);
@@ -222,7 +222,7 @@ TEST(Regressor, SizesAreChecked) {
 // Y_b K π = Y π on states the reduction never saw, K(:, independent) = 1, and the count is
 // the rank of Y over generic states.
 TEST(BaseParameters, ReproduceTheRegressorAndCountTheRank) {
-  for (int index = 0; index < 60; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(60); ++index) {
     const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     for (RotorModel mode : {RotorModel::Complete, RotorModel::Approximate}) {

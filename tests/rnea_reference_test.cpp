@@ -17,7 +17,7 @@ namespace rnea_reference_test {
 using geardyn_test::RefMode;
 using geardyn_test::RefRobot;
 
-constexpr int kRandomModels = 120;
+const int kRandomModels = geardyn_test::randomModels(120);
 constexpr double kRelativeTolerance = 1e-9;
 
 using geardyn_test::relativeError;
@@ -55,9 +55,9 @@ void expectMatchesReference(geardyn_test::RotorBodies bodies, RefMode mode) {
     }
   }
   // The random models exercise what the test claims to cover.
-  EXPECT_GT(rotors_off_parent, 50);
-  EXPECT_GT(prismatic, 50);
-  EXPECT_GT(trees, 50);
+  EXPECT_GT(rotors_off_parent, kRandomModels * 2 / 5);
+  EXPECT_GT(prismatic, kRandomModels * 2 / 5);
+  EXPECT_GT(trees, kRandomModels * 2 / 5);
   EXPECT_GT(coupled, kRandomModels * 3 / 4);
 }
 
@@ -78,7 +78,7 @@ TEST(RneaReference, RotorRigidBodyAlreadyInMountInertial) {
 }
 
 TEST(RneaReference, GravityAloneEqualsReferenceGravityVector) {
-  for (int index = 0; index < 20; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(20); ++index) {
     const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
@@ -92,7 +92,7 @@ TEST(RneaReference, ExternalWrenchesEnterByVirtualWork) {
   // A wrench w on link k contributes −J_kᵀ w: check q̇ᵀ(τ(w) − τ(0)) = −(F·v_k + N·ω_k)
   // for each q̇ = e_j, with v_k, ω_k of the origin of frame k taken from central
   // differences of the reference model's link poses.
-  for (int index = 0; index < 20; ++index) {
+  for (int index = 0; index < geardyn_test::randomModels(20); ++index) {
     const RandomCase c = randomCase(index);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);

@@ -10,7 +10,8 @@
 #                     -DBINARY_DIR=<dir> [-DRUN=<executable>] <outer build settings>
 #       Configure <project> against geardyn installed in PREFIX (found through
 #       CMAKE_PREFIX_PATH) or exported in PACKAGE_DIR (given as geardyn_DIR),
-#       check that this is the geardyn it found, build it and run <executable>.
+#       check that this is the geardyn it found, build <executable> (or, without
+#       RUN, every target) and run it.
 #   -DACTION=reject   same arguments as consume plus -DEXPECT_REGEX=<regex>
 #       Configuring <project> must fail, with output matching <regex>.
 #
@@ -127,9 +128,15 @@ if(NOT at EQUAL 0)
 endif()
 message(STATUS "found geardyn in ${found_dir}")
 
+# Only <executable> is built when one is named: the whole project is configured, and one
+# target is enough to show that the package links (the examples' other programs are
+# built by geardyn's own build).
 set(build_args "")
 if(CONFIG)
   set(build_args --config "${CONFIG}")
+endif()
+if(RUN)
+  list(APPEND build_args --target "${RUN}")
 endif()
 run("build ${SOURCE_DIR}" "${CMAKE_COMMAND}" --build "${BINARY_DIR}" ${build_args})
 

@@ -225,6 +225,12 @@ set(compare_config "")
 if(multi_config)
   set(compare_config --config "$<CONFIG>")
 endif()
+# The same per-configuration flags as this build (./run's -O2 -g1, not CMake's default -g,
+# which made its larger unit take half as long again to compile).
+set(compare_config_flags "")
+foreach(config DEBUG RELEASE RELWITHDEBINFO MINSIZEREL)
+  list(APPEND compare_config_flags "-DCMAKE_CXX_FLAGS_${config}=${CMAKE_CXX_FLAGS_${config}}")
+endforeach()
 ExternalProject_Add(geardyn-pinocchio-compare
   SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/compare"
   BINARY_DIR "${compare_dir}"
@@ -233,6 +239,7 @@ ExternalProject_Add(geardyn-pinocchio-compare
     "-DCMAKE_BUILD_TYPE=${compare_build_type}"
     "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
     "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+    ${compare_config_flags}
     "-DCMAKE_PREFIX_PATH=${pinocchio_prefix}"
   BUILD_COMMAND "${CMAKE_COMMAND}" --build <BINARY_DIR> ${compare_config} --parallel ${GEARDYN_PINOCCHIO_COMPARE_JOBS}
   BUILD_ALWAYS ON          # its own build tool decides what is out of date

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cstdlib>
 #include <random>
 
 namespace geardyn_test {
@@ -31,6 +33,21 @@ struct RandomCase {
   // left empty, as CaseOptions::third says.
   Eigen::VectorXd q, dq, ddq, tau;
 };
+
+// How many random models a test draws where it would draw `full`: all of them, unless the
+// environment variable GEARDYN_RANDOM_MODELS_DIVISOR = d > 1 asks for about full / d (an even
+// number, at least 2, so that the tests that alternate two kinds by index keep both).
+// ./run sanitize sets d = 4: the sanitizers look for memory errors and undefined behaviour,
+// which the first models' code paths show as well as all of them, at a fraction of the time
+// under instrumentation. ./run test draws every model. A test's expectations on what its
+// models exercise (e.g. "more than half are coupled") are stated relative to its count.
+inline int randomModels(int full) {
+  static const int divisor = [] {
+    const char* value = std::getenv("GEARDYN_RANDOM_MODELS_DIVISOR");
+    return value ? std::max(1, std::atoi(value)) : 1;
+  }();
+  return divisor == 1 ? full : std::max(2, full / divisor / 2 * 2);
+}
 
 inline RandomCase randomCase(const CaseOptions& options) {
   std::mt19937 rng(options.seed);
