@@ -139,6 +139,7 @@ class Loader {
       model_ = ::urdf::parseURDF(asTinyXml2ReadIt());
       if (!model_) throw Error(source, messages.errors());
     }
+    requireSameNames();
     placeLinks();
   }
 
@@ -381,15 +382,31 @@ class Loader {
 
   // Where joint `name` (as urdfdom read it) stands among the document's <joint>s (as
   // TinyXML2 read them). Names that the two parsers read apart are refused by name.
-  int documentOrder(const std::string& name) const {
-    const auto found = document_order_.find(name);
-    if (found == document_order_.end()) {
-      throw Error({{diagnostics_.source(), 0,
-                    "joint '" + name + "': urdfdom reads this joint's name differently from the document (bytes "
-                    "that are not valid UTF-8 or XML in its name attribute?)"}});
+  // urdfdom (TinyXML 1) may still read a name apart from TinyXML2 after the reprint (bytes
+  // that are not valid UTF-8 in a name attribute): the two halves of the loader would then
+  // look up names the other does not know. Such a joint or link is refused by name.
+  void requireSameNames() const {
+    const auto refuse = [&](const char* kind, const std::string& name, int line) {
+      throw Error({{diagnostics_.source(), line,
+                    std::string(kind) + " '" + name + "': urdfdom reads this name differently from the document " +
+                        "(bytes that are not valid UTF-8 or XML in its name attribute?)"}});
+    };
+    for (const auto& [name, entry] : index_.joints) {
+      if (!model_->joints_.count(name)) refuse("joint", name, entry.element->GetLineNum());
     }
-    return found->second;
+    for (const auto& [name, element] : index_.links) {
+      if (!model_->links_.count(name)) refuse("link", name, element->GetLineNum());
+    }
+    for (const auto& [name, joint] : model_->joints_) {
+      if (!index_.joints.count(name)) refuse("joint", name, 0);
+    }
+    for (const auto& [name, link] : model_->links_) {
+      if (!index_.links.count(name)) refuse("link", name, 0);
+    }
   }
+
+  // Every joint's name is in the document (requireSameNames).
+  int documentOrder(const std::string& name) const { return document_order_.at(name); }
 
   void visit(const ::urdf::Link& link) {
     const LinkPlace parent_place = places_.at(link.name);
