@@ -365,27 +365,28 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
   // q̈_i = D_i⁻¹ (u_i − U_iᵀ a'_i − Σ_h U_h q̈_h), a_i = a'_i + S_i q̈_i; then the ports
   // closing at i (A13).
   ports.solve(0, w.acceleration[0]);
-  for (int i = 1; i <= n; ++i) {
+  const int first_joint = model.hasFloatingBase() ? 2 : 1;
+  if (model.hasFloatingBase()) {
+    // The root: τ = I^A a_1 + p^A over the whole robot, a_1 = a' + q̈ (S = 1), a' = g's.
+    const Eigen::LLT<Matrix6<Scalar>> articulated_inertia(w.inertia[1]);
+    Vector6<Scalar>& a = w.acceleration[1];
+    a = articulated_inertia.solve(Vector6<Scalar>(tau.template head<6>()) - w.bias_force[1]);
+    ddq.template head<6>() = a - spatial::motionToChild(data.rotation[1], data.translation[1], w.acceleration[0]) -
+                             w.bias_acceleration[1];
+    ports.solve(1, a);
+  }
+  for (int i = first_joint; i <= n; ++i) {
     const JointRecord<Scalar>& joint = joints[i];
     Vector6<Scalar>& a = w.acceleration[i];
     a = spatial::motionToChild(data.rotation[i], data.translation[i], w.acceleration[joint.parent]) +
         w.bias_acceleration[i];
-    if (joint.type == JointType::FreeFlyer) {
-      // The root: τ = I^A a_1 + p^A over the whole robot, a_1 = a' + q̈ (S = 1).
-      const Eigen::LLT<Matrix6<Scalar>> articulated_inertia(w.inertia[i]);
-      const Vector6<Scalar> total = articulated_inertia.solve(Vector6<Scalar>(tau.template segment<6>(joint.idx_v)) -
-                                                              w.bias_force[i]);
-      ddq.template segment<6>(joint.idx_v) = total - a;
-      a = total;
-    } else {
-      // A joint that opened a port was solved where the port closed, above.
-      if (!ports.opens(i)) {
-        ddq[joint.idx_v] = (w.u[i] - w.U[i].dot(a) - ports.jointRowsTimesAccelerations(i)) * w.D_inverse[i];
-      }
-      // a_i += S_i q̈_i: along the axis, angular for a revolute joint, linear for a prismatic.
-      auto along_axis = joint.type == JointType::Revolute ? a.template tail<3>() : a.template head<3>();
-      along_axis += ddq[joint.idx_v] * joint.axis;
+    // A joint that opened a port was solved where the port closed, above.
+    if (!ports.opens(i)) {
+      ddq[joint.idx_v] = (w.u[i] - w.U[i].dot(a) - ports.jointRowsTimesAccelerations(i)) * w.D_inverse[i];
     }
+    // a_i += S_i q̈_i: along the axis, angular for a revolute joint, linear for a prismatic.
+    auto along_axis = joint.type == JointType::Revolute ? a.template tail<3>() : a.template head<3>();
+    along_axis += ddq[joint.idx_v] * joint.axis;
     ports.solve(i, a);
   }
   return ddq;
