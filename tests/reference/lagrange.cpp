@@ -67,6 +67,10 @@ std::vector<Eigen::MatrixXd> localMassMatrixPartialsAt(const RefRobot& robot, co
 
 std::vector<BodyMotion<double>> bodyMotionsAt(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                               RefMode mode) {
+  if (hasMimicJoints(robot)) {
+    const MimicExpansion e = mimicExpansion(robot);
+    return bodyMotionsAt(e.all, expandConfiguration(robot, e, q), expandVelocity(robot, e, "qd", v), mode);
+  }
   checkRobot(robot);
   checkConfigurationSize("q", q.size(), robot);
   checkVelocitySize("qd", v.size(), robot);
@@ -81,6 +85,11 @@ std::vector<BodyMotion<double>> bodyMotionsAt(const RefRobot& robot, const Eigen
 CurveMotion bodyMotionsAlongCurve(const RefRobot& robot, const Eigen::VectorXd& q0, const Eigen::VectorXd& v,
                                   const Eigen::VectorXd& a, RefMode mode) {
   using T2 = TimeOf<TimeScalar>;
+  if (hasMimicJoints(robot)) {
+    const MimicExpansion e = mimicExpansion(robot);
+    return bodyMotionsAlongCurve(e.all, expandConfiguration(robot, e, q0), expandVelocity(robot, e, "v", v),
+                                 expandVelocity(robot, e, "a", a), mode);
+  }
   checkRobot(robot);
   checkConfigurationSize("q", q0.size(), robot);
   checkVelocitySize("v", v.size(), robot);
@@ -116,7 +125,9 @@ Eigen::VectorXd integrate(const RefRobot& robot, const Eigen::VectorXd& q, const
   if (!robot.floating_base) return q + delta;
   const int n = static_cast<int>(robot.joints.size());
   Eigen::VectorXd result = q;
-  for (int i = 2; i <= n; ++i) result(configurationIndex(robot, i)) += delta(velocityIndex(robot, i));
+  for (int i = 2; i <= n; ++i) {
+    if (robot.joints[i - 1].mimic == 0) result(configurationIndex(robot, i)) += delta(velocityIndex(robot, i));
+  }
   // The trunk: T' = T exp6(delta[0..6)) (detail::exponentialSE3, which also checks the
   // quaternion through trunkTransform).
   const Eigen::Matrix4d T = detail::trunkTransform<double>(q) *
@@ -216,18 +227,24 @@ double kineticEnergy(const RefRobot& robot, const Eigen::VectorXd& q, const Eige
 // and on eq (14). Velocities are not taken from the Jacobians: the linear velocity of
 // each centre and the angular velocity of each link come from differentiating the
 // link poses along q(t) = q + t qd (forward-mode automatic differentiation). A rotor
-// spins with omega_M + k_r,i qd_i z_m,i (eq 2) in Complete mode, with omega_M
-// otherwise; Approximate mode adds 1/2 k_r,i^2 I_m,i qd_i^2. Floating base: along
-// q (+) t qd instead (detail::bodyMotionsAt).
+// spins with omega_M + thetad_r z_m (eq 2, thetad_r = sum_j gamma_rj qd_j) in Complete mode,
+// with omega_M otherwise; Approximate mode adds 1/2 I_m thetad_r^2. Floating base: along
+// q (+) t qd instead (detail::bodyMotionsAt). Mimic joints: the expanded robot's energy at
+// (expand(q), M qd).
 double kineticEnergyFromBodyVelocities(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                        RefMode mode) {
   using detail::TimeScalar;
+  if (detail::hasMimicJoints(robot)) {
+    const detail::MimicExpansion e = detail::mimicExpansion(robot);
+    return kineticEnergyFromBodyVelocities(e.all, detail::expandConfiguration(robot, e, q),
+                                           detail::expandVelocity(robot, e, "qd", qd), mode);
+  }
   if (robot.floating_base) {
     double energy = 0.0;
     for (const detail::BodyMotion<double>& body : detail::bodyMotionsAt(robot, q, qd, mode)) {
       energy += 0.5 * body.mass * body.velocity.squaredNorm() +
                 0.5 * body.angular_velocity.dot(body.inertia * body.angular_velocity);
-      if (body.spin_joint >= 0 && mode == RefMode::Approximate) {
+      if (!body.spin_row.empty() && mode == RefMode::Approximate) {
         energy += 0.5 * body.axial_inertia * body.spin_rate * body.spin_rate;
       }
     }
@@ -243,8 +260,9 @@ double kineticEnergyFromBodyVelocities(const RefRobot& robot, const Eigen::Vecto
     const Eigen::Vector3d v = body.center.unaryExpr([](const TimeScalar& x) { return x.derivatives()(0); });
     const Eigen::Matrix3d inertia = body.inertia.unaryExpr([](const TimeScalar& x) { return x.value(); });
     Eigen::Vector3d omega = detail::angularVelocity(detail::rotationOf(T[body.link]));
-    const bool rotor = body.spin_joint >= 0;
-    const double spin_rate = rotor ? body.gear_ratio * qd(body.spin_joint) : 0.0;
+    const bool rotor = !body.spin_row.empty();
+    const double spin_rate =
+        rotor ? detail::spinRate<double>(body.spin_row, [&qd](Eigen::Index k) { return qd(k); }) : 0.0;
     if (rotor && mode == RefMode::Complete) {
       omega += spin_rate * body.spin_axis.unaryExpr([](const TimeScalar& x) { return x.value(); });
     }

@@ -1,6 +1,8 @@
 // Test oracle: the Lagrange model of a gear-driven robot, eqs (13)-(19) of
 // Sciavicco, Siciliano, Villani, "On dynamic modelling of gear-driven rigid robot
-// manipulators", generalised to trees and to rotors on any link; in double precision.
+// manipulators", generalised to trees, to rotors on any link with coupling rows
+// (differentials, belts, several rotors per joint), to mimic joints and to a floating base;
+// in double precision.
 // How it is computed (sharing no code with geardyn, no Newton-Euler recursion) is
 // described in lagrange_oracle.hpp; lagrange.cpp compiles these functions once, into
 // the library geardyn_reference that every test links.
@@ -14,16 +16,20 @@
 
 namespace geardyn_test {
 
-// Which rotor kinetic energy enters the model.
+// Which rotor kinetic energy enters the model. Rotor r (a joint's own, k_r,i on joint i,
+// or a RefRotor) turns relative to its mount M by theta_r = sum_j gamma_rj q_j; Gamma is the
+// matrix of the rows gamma_r (robot_description.hpp).
 enum class RefMode {
-  // Eq (9) with the rotor angular velocity of eq (2) generalised to any mount M:
-  // omega_m,i = omega_M + k_r,i qd_i z_m,i.
+  // Eq (9) with the rotor angular velocity of eq (2) generalised to any mount M and to
+  // coupling rows: omega_r = omega_M + (sum_j gamma_rj qd_j) z_m,r (k_r,i qd_i z_m,i for a
+  // joint's own rotor).
   Complete,
-  // The usual "reflected inertia" model: the rotor is locked to its mount
-  // (omega_m,i = omega_M) and 1/2 k_r,i^2 I_m,i qd_i^2 is added, i.e. eq (23)
-  // without its last term; B gains k_r,i^2 I_m,i on the diagonal only.
+  // The usual "reflected inertia" model, generalised: every rotor is locked to its mount
+  // (omega_r = omega_M) and 1/2 thetad^T diag(I_m) thetad is added with thetad = Gamma qd,
+  // i.e. eq (23) without its last term; B gains Gamma^T diag(I_m) Gamma, which for a joint's
+  // own rotors alone is k_r,i^2 I_m,i on the diagonal.
   Approximate,
-  // The rotor is locked to its mount and does not spin: its mass and inertia simply
+  // Every rotor is locked to its mount and does not spin: its mass and inertia simply
   // ride with the mount link.
   Rigid,
 };
@@ -39,6 +45,12 @@ enum class RefMode {
 // (dB/dt - 2C skew-symmetric); lagrange_oracle.hpp derives it. For a fixed base
 // (floating_base false) they are the original functions, unchanged.
 
+// Mimic joints (RefJoint::mimic): q, qd, qdd and tau hold the independent coordinates
+// only (configurationSize, velocitySize), B and C are theirs, tau is the generalised force of
+// the independent coordinates (virtual work, tau = M^T tau_all with M = d q_all / d q).
+// Every function computes on the robot with every joint independent at the expanded state
+// (q_i = m q_s + c, qd_i = m qd_s) and applies the chain rule (lagrange_oracle.hpp).
+
 // int configurationSize(const RefRobot&) and int velocitySize(const RefRobot&), nq and nv
 // (n and n, or n + 6 and n + 5 for a floating base), are in robot_description.hpp, with
 // configurationIndex and velocityIndex, the index of joint i's entry in q and in v.
@@ -47,12 +59,14 @@ enum class RefMode {
 // exponential of delta[0..6) in body coordinates, R' = R Exp(delta_ang),
 // p' = p + R V(delta_ang) delta_lin (V the left Jacobian of SO(3)), the quaternion
 // q' = +-q * quat(Exp(delta_ang)) (unit to rounding, not renormalised; the sign, as
-// Pinocchio's, makes q' . q >= 0); every other coordinate adds. Fixed base: q + delta.
+// Pinocchio's, makes q' . q >= 0); every other (independent joint) coordinate adds. Fixed
+// base: q + delta.
 Eigen::VectorXd integrate(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& delta);
 
 // World pose of every link: T[0] is the base (identity), T[i] = T[lambda(i)] * A_i(q_i).
 // Floating base: T[1] from q[0..7); the quaternion must be unit within 1e-9, else
-// std::invalid_argument (nothing is normalised).
+// std::invalid_argument (nothing is normalised). Mimic joints: q holds the independent
+// coordinates, and every link 0..n is returned, a mimic joint at q_i = m q_s + c.
 std::vector<Eigen::Matrix4d> linkTransforms(const RefRobot& robot, const Eigen::VectorXd& q);
 
 // Inertia matrix B(q), eq (14), summed over links and rotors from their Jacobians.
@@ -62,8 +76,8 @@ Eigen::MatrixXd massMatrix(const RefRobot& robot, const Eigen::VectorXd& q, RefM
 double potentialEnergy(const RefRobot& robot, const Eigen::VectorXd& q);
 Eigen::VectorXd gravityVector(const RefRobot& robot, const Eigen::VectorXd& q);
 
-// dB/dq_k for k = 0..n-1, exact to rounding (forward-mode automatic differentiation).
-// Floating base: dB_phi/dphi_k at phi = 0, k = 0..nv-1, in the local coordinates.
+// dB/dq_k for k = 0..nv-1, exact to rounding (forward-mode automatic differentiation in the
+// independent coordinates). Floating base: dB_phi/dphi_k at phi = 0, in the local coordinates.
 std::vector<Eigen::MatrixXd> massMatrixPartials(const RefRobot& robot, const Eigen::VectorXd& q, RefMode mode);
 
 // C(q, qd) from the Christoffel symbols of the first kind (eq 17), and C(q, qd) qd.
@@ -87,12 +101,12 @@ double kineticEnergyFromBodyVelocities(const RefRobot& robot, const Eigen::Vecto
 // Momentum of the system, [linear; angular] in the world (base) frame, the angular one
 // about the world origin: sum over links and rotors of m dc/dt and of c x m dc/dt + I omega,
 // from velocities obtained by differentiating the poses along q (+) t qd (not from B). In
-// Complete mode a rotor's omega includes its spin, omega_M + k_r,i qd_i z_m,i; in
-// Approximate and Rigid modes the rotor is locked to its mount (Approximate's reflected
-// inertia 1/2 k_r^2 I_m qd_i^2 is joint-space only and carries no momentum). A rotor
-// mounted on link 0 is part of the world and is left out: its spin energy
-// 1/2 k_r^2 I_m qd_i^2 is joint-space only too, its spin momentum is exchanged with the
-// world. So, for a floating base, this is the momentum that free flight (tau = 0, no
+// Complete mode a rotor's omega includes its spin, omega_M + thetad_r z_m,r (thetad_r =
+// gamma_r . qd, k_r,i qd_i for a joint's own rotor); in Approximate and Rigid modes the rotor
+// is locked to its mount (Approximate's reflected inertia 1/2 I_m thetad_r^2 is joint-space
+// only and carries no momentum). A rotor mounted on link 0 is part of the world and is left
+// out: its spin energy 1/2 I_m thetad_r^2 is joint-space only too, its spin momentum is
+// exchanged with the world. So, for a floating base, this is the momentum that free flight (tau = 0, no
 // gravity) conserves in every mode, and R^T linear, R^T (angular - p x linear) are the
 // free-flyer rows of B qd (R, p the trunk's pose).
 Eigen::Matrix<double, 6, 1> momentum(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,

@@ -54,6 +54,37 @@
 // A fixed-base robot takes the original route above; the local one with
 // q(phi) = q0 + phi gives the same numbers to rounding (the self-test checks it).
 //
+// Coupled rotors (RefRobot::rotors, robot_description.hpp). Every rotor, a joint's own
+// included (allRotors: the one-entry row gamma_ri = k_r,i), is a body on its mount M with a
+// spin row gamma_r: theta_r = sum_j gamma_rj q_j relative to M, so eq (2) becomes
+//   omega_r = omega_M + (sum_j gamma_rj qd_j) z_r
+// and its angular Jacobian, eq (12) generalised, is the mount's plus gamma_rj z_r in column j
+// (detail::addSpinColumns): Complete mode sums eq (14) with it, which is the exact kinetic
+// energy. Approximate mode locks every rotor to its mount and adds
+// 1/2 thetad^T diag(I_m) thetad with thetad = Gamma qd (Gamma the rows gamma_r), so B gains
+// Gamma^T diag(I_m) Gamma, the full matrix (detail::addReflectedInertia); with one-entry rows it
+// is k_r,i^2 I_m,i on the diagonal, the usual model, with the same arithmetic as before. Rigid
+// mode only locks them. Everything else (eq 17's C from dB/dq, g, the energies and momentum
+// body by body) follows from the bodies and B as for one rotor per joint.
+//
+// Mimic joints (RefJoint::mimic), by expansion and the chain rule through a constant affine
+// map. q_all = expand(q) (independent coordinates copied, q_i = m q_s + c for a mimic joint i,
+// m and c composed along a chain by mimicSource) is a configuration of the same robot with
+// every joint independent (detail::MimicExpansion::all), and v_all = M v with the constant
+// M = d q_all / d q (nv_all x nv: joint i's row is m_i e_s, unit for an independent joint
+// (m = 1, s = i), the identity on a free-flyer's six). The kinetic and potential energies are
+// the expanded robot's, T(q, v) = T_all(expand(q), M v) and U(q) = U_all(expand(q)), so
+//   B(q) = M^T B_all(expand(q)) M,   g(q) = dU/dq = M^T g_all(expand(q)),
+// and the poses (linkTransforms takes q and returns every link), the body velocities and the
+// momentum are the expanded robot's at (expand(q), M v). For a floating base the same holds in
+// the local coordinates, since expand(q0 (+) phi) = expand(q0) (+) M phi (the joint coordinates
+// add) and M is the identity on the free-flyer block, the only one Lambda touches. The
+// Christoffel symbols of eq (17) are taken in the independent coordinates themselves: dB/dq
+// is the forward-mode AD of q -> M^T B_all(expand(q)) M, the AD variables being q, not
+// q_all. That C is not obtained by projecting C_all; the self-test checks that it equals
+// M^T C_all(expand(q), M v) M (true for a constant M: the symbols transform as a tensor) and
+// that tau = M^T tau_all(expand(q), M v, M a), the virtual work of the expanded robot's forces.
+//
 // This header holds the templated core (link poses, B, U, g for any scalar S: double
 // and Eigen::AutoDiffScalar); tests include lagrange.hpp, whose double-precision
 // functions lagrange.cpp compiles once, in the library geardyn_reference.
@@ -111,6 +142,50 @@ inline void require(bool condition, const std::string& message) {
   if (!condition) throw std::invalid_argument("geardyn_test reference: " + message);
 }
 
+// Each mimic source in 1..n (not the joint itself, not a floating base's free-flyer), no
+// mimic free-flyer, finite multiplier and offset, and every chain ending within n steps.
+inline void checkMimicJoints(const RefRobot& robot) {
+  const int n = static_cast<int>(robot.joints.size());
+  for (int i = 1; i <= n; ++i) {
+    const RefJoint& joint = robot.joints[i - 1];
+    if (joint.mimic == 0) continue;
+    const std::string name = "joint " + std::to_string(i);
+    require(!(robot.floating_base && i == 1), name + ": the free-flyer of a floating base cannot be a mimic joint");
+    require(joint.mimic >= 1 && joint.mimic <= n && joint.mimic != i,
+            name + ": mimic source must be another joint, in 1..n");
+    require(!(robot.floating_base && joint.mimic == 1),
+            name + ": the free-flyer of a floating base cannot be a mimic source");
+    require(std::isfinite(joint.mimic_multiplier) && std::isfinite(joint.mimic_offset),
+            name + ": mimic_multiplier and mimic_offset must be finite");
+  }
+  for (int i = 1; i <= n; ++i) {
+    int source = i;
+    for (int steps = 0; robot.joints[source - 1].mimic != 0; ++steps) {
+      require(steps < n, "joint " + std::to_string(i) + ": its mimic chain does not end (a mimic cycle)");
+      source = robot.joints[source - 1].mimic;
+    }
+  }
+}
+
+// Each coupled rotor on a link 0..n, with a unit axis and a non-empty coupling row over
+// joints 1..n (2..n for a floating base) with finite ratios.
+inline void checkCoupledRotors(const RefRobot& robot) {
+  const int n = static_cast<int>(robot.joints.size());
+  for (std::size_t r = 0; r < robot.rotors.size(); ++r) {
+    const RefRotor& rotor = robot.rotors[r];
+    const std::string name = "rotors[" + std::to_string(r) + "]";
+    require(rotor.mount >= 0 && rotor.mount <= n, name + ": mount must be a link in 0..n");
+    require(std::abs(rotor.axis.norm() - 1.0) < kUnitTolerance, name + ": axis must be a unit vector");
+    require(!rotor.coupling.empty(), name + ": the coupling row is empty");
+    for (const auto& [joint, gamma] : rotor.coupling) {
+      const std::string entry = name + ": coupling entry for joint " + std::to_string(joint);
+      require(joint >= 1 && joint <= n, entry + ": the joint must be in 1..n");
+      require(!(robot.floating_base && joint == 1), entry + ": the free-flyer of a floating base cannot drive a rotor");
+      require(std::isfinite(gamma), entry + ": the ratio must be finite");
+    }
+  }
+}
+
 inline void checkRobot(const RefRobot& robot) {
   const int n = static_cast<int>(robot.joints.size());
   if (robot.floating_base) {
@@ -137,24 +212,96 @@ inline void checkRobot(const RefRobot& robot) {
               name + ": rotor_axis must be a unit vector");
     }
   }
+  checkMimicJoints(robot);
+  checkCoupledRotors(robot);
 }
 
 inline void checkSize(const char* what, Eigen::Index size, const RefRobot& robot) {
-  require(size == static_cast<Eigen::Index>(robot.joints.size()),
-          std::string(what) + " must have one entry per joint");
+  require(size == velocitySize(robot), std::string(what) + " must have one entry per joint, none for a mimic joint");
 }
 
 // q: nq entries; qd, qdd, a velocity or an increment: nv entries (robot_description.hpp).
 inline void checkConfigurationSize(const char* what, Eigen::Index size, const RefRobot& robot) {
   if (!robot.floating_base) return checkSize(what, size, robot);
   require(size == configurationSize(robot),
-          std::string(what) + " must have 7 + (n - 1) entries (floating base: position, quaternion, joints)");
+          std::string(what) + " must have 7 + (n - 1) entries, mimic joints excluded (floating base: position, "
+                              "quaternion, joints)");
 }
 
 inline void checkVelocitySize(const char* what, Eigen::Index size, const RefRobot& robot) {
   if (!robot.floating_base) return checkSize(what, size, robot);
   require(size == velocitySize(robot),
-          std::string(what) + " must have 6 + (n - 1) entries (floating base: body twist, joints)");
+          std::string(what) + " must have 6 + (n - 1) entries, mimic joints excluded (floating base: body twist, "
+                              "joints)");
+}
+
+// Mimic joints by expansion (see the top of this file): `all`, the robot with every joint
+// independent, and map = M = d q_all / d q on velocities (nv_all x nv), constant.
+struct MimicExpansion {
+  RefRobot all;
+  Eigen::MatrixXd map;
+};
+
+inline bool hasMimicJoints(const RefRobot& robot) {
+  for (const RefJoint& joint : robot.joints) {
+    if (joint.mimic != 0) return true;
+  }
+  return false;
+}
+
+inline MimicExpansion mimicExpansion(const RefRobot& robot) {
+  checkRobot(robot);
+  MimicExpansion e;
+  e.all = robot;
+  for (RefJoint& joint : e.all.joints) joint.mimic = 0;
+  e.map = Eigen::MatrixXd::Zero(velocitySize(e.all), velocitySize(robot));
+  if (robot.floating_base) e.map.topLeftCorner<6, 6>().setIdentity();
+  const int n = static_cast<int>(robot.joints.size());
+  for (int i = robot.floating_base ? 2 : 1; i <= n; ++i) {
+    e.map(velocityIndex(e.all, i), velocityIndex(robot, i)) = mimicSource(robot, i).multiplier;
+  }
+  return e;
+}
+
+// q_all = expand(q): a free-flyer's seven and the independent joints copied, q_i = m q_s + c
+// for a mimic joint i (m, c and s from mimicSource).
+template <class S>
+VectorX<S> expandConfiguration(const RefRobot& robot, const MimicExpansion& e, const VectorX<S>& q) {
+  checkConfigurationSize("q", q.size(), robot);
+  VectorX<S> q_all(configurationSize(e.all));
+  if (robot.floating_base) q_all.template head<7>() = q.template head<7>();
+  const int n = static_cast<int>(robot.joints.size());
+  for (int i = robot.floating_base ? 2 : 1; i <= n; ++i) {
+    const S& q_source = q(configurationIndex(robot, i));
+    if (robot.joints[i - 1].mimic == 0) {
+      q_all(configurationIndex(e.all, i)) = q_source;
+    } else {
+      const MimicSource source = mimicSource(robot, i);
+      q_all(configurationIndex(e.all, i)) = S(source.multiplier) * q_source + S(source.offset);
+    }
+  }
+  return q_all;
+}
+
+// v_all = M v (a velocity, acceleration or local coordinate increment).
+template <class S>
+VectorX<S> expandVelocity(const RefRobot& robot, const MimicExpansion& e, const char* what, const VectorX<S>& v) {
+  checkVelocitySize(what, v.size(), robot);
+  return (e.map.cast<S>() * v).eval();
+}
+
+// M^T B_all M for the inertia matrix of the expanded robot, symmetrised against rounding.
+template <class S>
+MatrixX<S> projectMatrix(const MimicExpansion& e, const MatrixX<S>& X_all) {
+  const MatrixX<S> M = e.map.cast<S>();
+  const MatrixX<S> X = M.transpose() * X_all * M;
+  return ((X + X.transpose()) * S(0.5)).eval();
+}
+
+// M^T f for a generalised force of the expanded robot (virtual work).
+template <class S>
+VectorX<S> projectVector(const MimicExpansion& e, const VectorX<S>& f_all) {
+  return (e.map.transpose().cast<S>() * f_all).eval();
 }
 
 template <class S>
@@ -354,7 +501,10 @@ Transform<S> jointTransform(const RefJoint& joint, const S& q) {
   return T;
 }
 
-// A rigid body of the model: link i, or the rotor of motor i riding on its mount.
+// A rotor's spin row: (column k of v, gamma_rk) pairs, thetad_r = sum gamma_rk v_k.
+using SpinRow = std::vector<std::pair<Eigen::Index, double>>;
+
+// A rigid body of the model: link i, or a rotor riding on its mount.
 // All quantities are in the world (base) frame.
 template <class S>
 struct Body {
@@ -362,12 +512,40 @@ struct Body {
   int link = 0;                // link whose motion the body follows (a rotor: its mount)
   Vector3<S> center;           // centre of mass
   Matrix3<S> inertia;          // inertia about the centre of mass, R I R^T of eqs (5), (9)
-  int spin_joint = -1;         // rotor of motor i: velocityIndex(robot, i), its column; -1 for a link
-  double gear_ratio = 0.0;     // k_r,i
-  double axial_inertia = 0.0;  // I_m,i
-  Vector3<S> spin_axis = Vector3<S>::Zero();  // z_m,i
+  SpinRow spin_row;            // a rotor's coupling row in v's columns; empty for a link
+  double axial_inertia = 0.0;  // I_m
+  Vector3<S> spin_axis = Vector3<S>::Zero();  // z_m
 };
 
+// thetad_r = sum_k gamma_rk v_k of a rotor, with v_k = rate(k).
+template <class X, class Rate>
+X spinRate(const SpinRow& row, Rate rate) {
+  X sum = X(row[0].second) * rate(row[0].first);
+  for (std::size_t e = 1; e < row.size(); ++e) sum += X(row[e].second) * rate(row[e].first);
+  return sum;
+}
+
+// Complete mode: eq (12) generalised, the rotor's angular Jacobian is its mount's plus
+// gamma_rk z_m in column k.
+template <class S>
+void addSpinColumns(const Body<S>& body, Jacobian<S>& angular) {
+  for (const auto& [column, gamma] : body.spin_row) angular.col(column) += S(gamma) * body.spin_axis;
+}
+
+// Approximate mode: 1/2 I_m thetad_r^2 with thetad_r = gamma_r . v adds I_m gamma_r gamma_r^T to B
+// (k_r,i^2 I_m,i in b_ii for a joint's own rotor).
+template <class S>
+void addReflectedInertia(const Body<S>& body, MatrixX<S>& B) {
+  for (const auto& [row, gamma_row] : body.spin_row) {
+    for (const auto& [column, gamma_column] : body.spin_row) {
+      B(row, column) += S(gamma_row * gamma_column * body.axial_inertia);
+    }
+  }
+}
+
+// The links 1..n in order, then the rotors of allRotors (the joints' own, then
+// robot.rotors). The spin rows' columns are velocityIndex's: the robot has no mimic joints
+// here (they are expanded first).
 template <class S>
 std::vector<Body<S>> bodies(const RefRobot& robot, const std::vector<Transform<S>>& T) {
   std::vector<Body<S>> result;
@@ -382,22 +560,18 @@ std::vector<Body<S>> bodies(const RefRobot& robot, const std::vector<Transform<S
     link.inertia = R * joint.link_inertia.cast<S>() * R.transpose();
     result.push_back(link);
   }
-  for (int i = 1; i <= n; ++i) {
-    const RefJoint& joint = robot.joints[i - 1];
-    if (!joint.has_rotor) continue;
-    const int mount = rotorMountLink(joint);
-    const Matrix3<S> R = rotationOf(T[mount]);
+  for (const RefRotor& r : allRotors(robot)) {
+    const Matrix3<S> R = rotationOf(T[r.mount]);
     Body<S> rotor;
-    rotor.mass = joint.rotor_mass;
-    rotor.link = mount;
-    rotor.center = originOf(T[mount]) + R * joint.rotor_center.cast<S>();
-    rotor.spin_joint = velocityIndex(robot, i);
-    rotor.gear_ratio = joint.gear_ratio;
-    rotor.axial_inertia = joint.rotor_axial;
-    rotor.spin_axis = R * joint.rotor_axis.cast<S>();
+    rotor.mass = r.mass;
+    rotor.link = r.mount;
+    rotor.center = originOf(T[r.mount]) + R * r.center.cast<S>();
+    for (const auto& [joint, gamma] : r.coupling) rotor.spin_row.emplace_back(velocityIndex(robot, joint), gamma);
+    rotor.axial_inertia = r.axial;
+    rotor.spin_axis = R * r.axis.cast<S>();
     // diag(I_t, I_t, I_m) in axes whose z is z_m (eq 20), written without a rotor frame.
-    rotor.inertia = S(joint.rotor_transverse) * Matrix3<S>::Identity() +
-                    S(joint.rotor_axial - joint.rotor_transverse) * rotor.spin_axis * rotor.spin_axis.transpose();
+    rotor.inertia = S(r.transverse) * Matrix3<S>::Identity() +
+                    S(r.axial - r.transverse) * rotor.spin_axis * rotor.spin_axis.transpose();
     result.push_back(rotor);
   }
   return result;
@@ -471,8 +645,14 @@ inline Eigen::Vector3d angularVelocity(const Matrix3<TimeScalar>& R) {
 // World pose of every link: T[0] is the base (identity), T[i] = T[lambda(i)] * A_i(q_i),
 // with A_i the homogeneous transform of joint i (robot_description.hpp). Floating base:
 // T[1] = (R(q[3..7)), q[0..3)), the quaternion unit to 1e-9 (else std::invalid_argument).
+// Mimic joints: q holds the independent coordinates, a mimic joint moves with
+// q_i = m q_s + c (the expanded robot's poses).
 template <class S>
 std::vector<Eigen::Matrix<S, 4, 4>> linkTransforms(const RefRobot& robot, const Eigen::Matrix<S, Eigen::Dynamic, 1>& q) {
+  if (detail::hasMimicJoints(robot)) {
+    const detail::MimicExpansion e = detail::mimicExpansion(robot);
+    return linkTransforms<S>(e.all, detail::expandConfiguration<S>(robot, e, q));
+  }
   detail::checkRobot(robot);
   detail::checkConfigurationSize("q", q.size(), robot);
   const int n = static_cast<int>(robot.joints.size());
@@ -492,6 +672,10 @@ namespace detail {
 // floating, T[1] = T_1(q0) exp6(phi[0..6)) and joint i at q0_i + phi_i; fixed, at q0 + phi.
 template <class S>
 std::vector<Transform<S>> localLinkTransforms(const RefRobot& robot, const VectorX<S>& q0, const VectorX<S>& phi) {
+  if (hasMimicJoints(robot)) {
+    const MimicExpansion e = mimicExpansion(robot);
+    return localLinkTransforms<S>(e.all, expandConfiguration<S>(robot, e, q0), expandVelocity<S>(robot, e, "phi", phi));
+  }
   checkRobot(robot);
   checkConfigurationSize("q", q0.size(), robot);
   checkVelocitySize("phi", phi.size(), robot);
@@ -559,8 +743,7 @@ std::vector<LocalBodyJacobian<S>> localBodyJacobians(const RefRobot& robot, cons
     J.body.link = b.link;
     J.body.center = b.center.unaryExpr(value);
     J.body.inertia = b.inertia.unaryExpr(value);
-    J.body.spin_joint = b.spin_joint;
-    J.body.gear_ratio = b.gear_ratio;
+    J.body.spin_row = b.spin_row;
     J.body.axial_inertia = b.axial_inertia;
     J.body.spin_axis = b.spin_axis.unaryExpr(value);
     J.linear.resize(3, nv);
@@ -583,6 +766,11 @@ std::vector<LocalBodyJacobian<S>> localBodyJacobians(const RefRobot& robot, cons
 // differentiation in phi gives dB_phi/dphi (massMatrixPartials).
 template <class S>
 MatrixX<S> localMassMatrix(const RefRobot& robot, const VectorX<S>& q0, const VectorX<S>& phi, RefMode mode) {
+  if (hasMimicJoints(robot)) {
+    const MimicExpansion e = mimicExpansion(robot);
+    return projectMatrix<S>(e, localMassMatrix<S>(e.all, expandConfiguration<S>(robot, e, q0),
+                                                  expandVelocity<S>(robot, e, "phi", phi), mode));
+  }
   const std::vector<Transform<S>> T = localLinkTransforms<S>(robot, q0, phi);
   std::array<WorldTwist<S>, 6> trunk;
   if (robot.floating_base) {
@@ -593,12 +781,9 @@ MatrixX<S> localMassMatrix(const RefRobot& robot, const VectorX<S>& q0, const Ve
   MatrixX<S> B = MatrixX<S>::Zero(nv, nv);
   for (const Body<S>& body : bodies(robot, T)) {
     PointJacobian<S> J = chartPointJacobian(robot, T, trunk, body.link, body.center);
-    const bool rotor = body.spin_joint >= 0;
-    if (rotor && mode == RefMode::Complete) J.angular.col(body.spin_joint) += S(body.gear_ratio) * body.spin_axis;
+    if (mode == RefMode::Complete) addSpinColumns(body, J.angular);
     B += S(body.mass) * J.linear.transpose() * J.linear + J.angular.transpose() * body.inertia * J.angular;
-    if (rotor && mode == RefMode::Approximate) {
-      B(body.spin_joint, body.spin_joint) += S(body.gear_ratio * body.gear_ratio * body.axial_inertia);
-    }
+    if (mode == RefMode::Approximate) addReflectedInertia(body, B);
   }
   return ((B + B.transpose()) * S(0.5)).eval();
 }
@@ -608,17 +793,19 @@ MatrixX<S> localMassMatrix(const RefRobot& robot, const VectorX<S>& q0, const Ve
 template <class S>
 MatrixX<S> localMassMatrixFromPoseDerivatives(const RefRobot& robot, const VectorX<S>& q0, const VectorX<S>& phi,
                                               RefMode mode) {
+  if (hasMimicJoints(robot)) {
+    const MimicExpansion e = mimicExpansion(robot);
+    return projectMatrix<S>(e, localMassMatrixFromPoseDerivatives<S>(e.all, expandConfiguration<S>(robot, e, q0),
+                                                                     expandVelocity<S>(robot, e, "phi", phi), mode));
+  }
   const Eigen::Index nv = phi.size();
   MatrixX<S> B = MatrixX<S>::Zero(nv, nv);
   for (const LocalBodyJacobian<S>& J : localBodyJacobians<S>(robot, q0, phi)) {
     const Body<S>& body = J.body;
     Jacobian<S> angular = J.angular;
-    const bool rotor = body.spin_joint >= 0;
-    if (rotor && mode == RefMode::Complete) angular.col(body.spin_joint) += S(body.gear_ratio) * body.spin_axis;
+    if (mode == RefMode::Complete) addSpinColumns(body, angular);
     B += S(body.mass) * J.linear.transpose() * J.linear + angular.transpose() * body.inertia * angular;
-    if (rotor && mode == RefMode::Approximate) {
-      B(body.spin_joint, body.spin_joint) += S(body.gear_ratio * body.gear_ratio * body.axial_inertia);
-    }
+    if (mode == RefMode::Approximate) addReflectedInertia(body, B);
   }
   return ((B + B.transpose()) * S(0.5)).eval();
 }
@@ -626,6 +813,11 @@ MatrixX<S> localMassMatrixFromPoseDerivatives(const RefRobot& robot, const Vecto
 // dU/dphi at phi: the gravity vector in the local coordinates, by AD of eq (15).
 template <class S>
 VectorX<S> localGravityVector(const RefRobot& robot, const VectorX<S>& q0, const VectorX<S>& phi) {
+  if (hasMimicJoints(robot)) {
+    const MimicExpansion e = mimicExpansion(robot);
+    return projectVector<S>(
+        e, localGravityVector<S>(e.all, expandConfiguration<S>(robot, e, q0), expandVelocity<S>(robot, e, "phi", phi)));
+  }
   using D = LocalScalar<S>;
   VectorX<D> q0_ad, phi_ad;
   seedLocal(robot, q0, phi, q0_ad, phi_ad);
@@ -640,8 +832,8 @@ VectorX<S> localGravityVector(const RefRobot& robot, const VectorX<S>& q0, const
 
 // The motion of a body at time t, from poses T(t) and local coordinates phi(t) carrying
 // their time derivative (scalar TimeOf<X>): all in the world frame. In Complete mode a
-// rotor's angular velocity includes its spin k_r,i dq_i/dt z_m,i (eq 2); otherwise it is
-// its mount's.
+// rotor's angular velocity includes its spin thetad_r z_m (eq 2 with the coupling row,
+// thetad_r = sum gamma_rk dphi_k/dt); otherwise it is its mount's.
 template <class X>
 struct BodyMotion {
   double mass = 0.0;
@@ -650,10 +842,9 @@ struct BodyMotion {
   Matrix3<X> inertia;           // about the centre, world frame
   Vector3<X> velocity;          // dc/dt
   Vector3<X> angular_velocity;  // omega (a rotor in Complete mode: omega_M + spin)
-  int spin_joint = -1;          // as Body::spin_joint
-  double gear_ratio = 0.0;
+  SpinRow spin_row;             // as Body::spin_row (empty for a link)
   double axial_inertia = 0.0;
-  X spin_rate = X(0);           // k_r,i dq_i/dt for a rotor, 0 for a link
+  X spin_rate = X(0);           // thetad_r for a rotor, 0 for a link
 };
 
 template <class X>
@@ -678,12 +869,11 @@ std::vector<BodyMotion<X>> bodyMotions(const RefRobot& robot, const std::vector<
     const Matrix3<Tm> R = rotationOf(T[body.link]);
     const Matrix3<X> R_value = R.unaryExpr(value), R_rate = R.unaryExpr(rate);
     m.angular_velocity = veeOfSkewPart<X>((R_rate * R_value.transpose()).eval());
-    m.spin_joint = body.spin_joint;
-    if (body.spin_joint >= 0) {
-      m.gear_ratio = body.gear_ratio;
+    m.spin_row = body.spin_row;
+    if (!body.spin_row.empty()) {
       m.axial_inertia = body.axial_inertia;
       // phi's joint entries are the joint coordinates minus constants: their rates are dq_i/dt.
-      m.spin_rate = X(body.gear_ratio) * timeRate<X>(phi(body.spin_joint));
+      m.spin_rate = spinRate<X>(body.spin_row, [&phi](Eigen::Index k) { return timeRate<X>(phi(k)); });
       if (mode == RefMode::Complete) m.angular_velocity += m.spin_rate * body.spin_axis.unaryExpr(value);
     }
     result.push_back(m);
@@ -730,19 +920,18 @@ namespace detail {
 // the local route that massMatrix takes.
 template <class S>
 MatrixX<S> geometricMassMatrix(const RefRobot& robot, const VectorX<S>& q, RefMode mode) {
+  if (hasMimicJoints(robot)) {
+    const MimicExpansion e = mimicExpansion(robot);
+    return projectMatrix<S>(e, geometricMassMatrix<S>(e.all, expandConfiguration<S>(robot, e, q), mode));
+  }
   const auto T = linkTransforms(robot, q);
   const Eigen::Index n = velocitySize(robot);
   MatrixX<S> B = MatrixX<S>::Zero(n, n);
   for (const Body<S>& body : bodies(robot, T)) {
     PointJacobian<S> J = pointJacobian(robot, T, body.link, body.center);
-    const bool rotor = body.spin_joint >= 0;
-    if (rotor && mode == RefMode::Complete) {
-      J.angular.col(body.spin_joint) += S(body.gear_ratio) * body.spin_axis;
-    }
+    if (mode == RefMode::Complete) addSpinColumns(body, J.angular);
     B += S(body.mass) * J.linear.transpose() * J.linear + J.angular.transpose() * body.inertia * J.angular;
-    if (rotor && mode == RefMode::Approximate) {
-      B(body.spin_joint, body.spin_joint) += S(body.gear_ratio * body.gear_ratio * body.axial_inertia);
-    }
+    if (mode == RefMode::Approximate) addReflectedInertia(body, B);
   }
   // Each term is symmetric; averaging removes the rounding asymmetry of the products.
   return ((B + B.transpose()) * S(0.5)).eval();
@@ -751,6 +940,10 @@ MatrixX<S> geometricMassMatrix(const RefRobot& robot, const VectorX<S>& q, RefMo
 // Likewise, eq (18): -sum over links and rotors of m J_P^T g_0.
 template <class S>
 VectorX<S> geometricGravityVector(const RefRobot& robot, const VectorX<S>& q) {
+  if (hasMimicJoints(robot)) {
+    const MimicExpansion e = mimicExpansion(robot);
+    return projectVector<S>(e, geometricGravityVector<S>(e.all, expandConfiguration<S>(robot, e, q)));
+  }
   const auto T = linkTransforms(robot, q);
   const Vector3<S> g0 = robot.gravity.cast<S>();
   VectorX<S> g = VectorX<S>::Zero(velocitySize(robot));
@@ -769,10 +962,13 @@ Eigen::VectorXd geometricGravityVectorAt(const RefRobot& robot, const Eigen::Vec
 
 // Inertia matrix B(q), eq (14): the sum over links and rotors of
 //   m J_P^T J_P + J_O^T (R I R^T) J_O,
-// where a rotor's J_O is its mount's J_O plus, in Complete mode, k_r,i z_m,i in
-// column i (eq 12). In Approximate mode the rotor is locked to its mount and
-// k_r,i^2 I_m,i is added to b_ii; in Rigid mode it is only locked.
+// where a rotor's J_O is its mount's J_O plus, in Complete mode, gamma_rj z_m,r in
+// column j (eq 12; k_r,i z_m,i in column i for a joint's own rotor). In Approximate mode the
+// rotors are locked to their mounts and Gamma^T diag(I_m) Gamma is added (k_r,i^2 I_m,i to
+// b_ii for one-entry rows); in Rigid mode they are only locked.
 // Floating base: B_phi(0) of detail::localMassMatrix (see the top of this file), nv x nv.
+// Mimic joints: M^T B_all M (the expansion at the top of this file), in the geometric and
+// local routes alike.
 template <class S>
 Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> massMatrix(const RefRobot& robot,
                                                             const Eigen::Matrix<S, Eigen::Dynamic, 1>& q,
@@ -788,6 +984,10 @@ Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> massMatrix(const RefRobot& robo
 // Independent of the mode: a rotor's centre lies on its spin axis (eq 24).
 template <class S>
 S potentialEnergy(const RefRobot& robot, const Eigen::Matrix<S, Eigen::Dynamic, 1>& q) {
+  if (detail::hasMimicJoints(robot)) {
+    const detail::MimicExpansion e = detail::mimicExpansion(robot);
+    return potentialEnergy<S>(e.all, detail::expandConfiguration<S>(robot, e, q));
+  }
   const auto T = linkTransforms(robot, q);
   const detail::Vector3<S> g0 = robot.gravity.cast<S>();
   S U(0);

@@ -15,6 +15,8 @@
 #include <cstddef>
 #include <random>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace geardyn_test {
 
@@ -35,6 +37,24 @@ struct RandomRobotOptions {
   // the robots, seed for seed, are those the generator always drew.
   bool floating_base = false;
   double trunk_mount_probability = 0.3;  // floating: rotor of joint i >= 2 on the trunk
+  // The two below are off by default and drawn after everything above, only when positive:
+  // with both 0 the robots, seed for seed, are those the generator always drew (and the
+  // generator's state after them, for the configurations drawn next).
+  //
+  // Per joint (2..n for a floating base), the chance of extra rotors (RefRobot::rotors) of
+  // one of three kinds, uniformly: a differential, two rotors each coupled to the joint and
+  // to a child or a sibling joint; a belt, one rotor on a link two or more levels above the
+  // joint, coupled to it and to each joint in between with chance 1/2 (never the
+  // free-flyer); or one or two more rotors coupled to the joint alone (also where the drawn
+  // kind has no partner joint or no such link). Ratios of magnitude 1..100, either sign;
+  // mounts on the joint's parent or, with foreign_mount_probability, on a random link 0..n.
+  // Drawn whether `rotors` is on or not.
+  double coupled_rotor_probability = 0.0;
+  // Per joint after the first independent one (joint 1, or 2 for a floating base), the
+  // chance that it mimics an earlier independent joint (uniformly): multiplier of magnitude
+  // 0.5..2, either sign, offset in [-1, 1]. Drawn after the coupled rotors, which may
+  // therefore name joints that become mimic joints.
+  double mimic_probability = 0.0;
 };
 
 namespace detail {
@@ -147,6 +167,99 @@ void randomRotor(std::mt19937& rng, RefJoint& joint, int i, DrawMount draw_mount
   }
 }
 
+// A coupling ratio gamma: magnitude log-uniform in 1..100, negative with chance 0.3.
+inline double randomCouplingRatio(std::mt19937& rng) {
+  return (chance(rng, 0.3) ? -1.0 : 1.0) * logUniform(rng, 1.0, 100.0);
+}
+
+// A coupled rotor on `mount` with the row `coupling`: mass and inertias drawn as a joint's own
+// rotor's, then its centre and axis.
+inline RefRotor randomCoupledRotor(std::mt19937& rng, int mount, std::vector<std::pair<int, double>> coupling) {
+  RefRotor rotor;
+  rotor.mount = mount;
+  rotor.coupling = std::move(coupling);
+  rotor.mass = uniform(rng, 0.1, 2.0);
+  rotor.transverse = logUniform(rng, 1e-5, 1e-3);
+  rotor.axial = rotor.transverse * uniform(rng, 0.2, 2.0);
+  rotor.center = randomOffset(rng, 0.05, 0.5);
+  rotor.axis = chance(rng, 0.3) ? randomCoordinateAxis(rng) : randomUnitVector(rng);
+  return rotor;
+}
+
+// The extra rotors of RandomRobotOptions::coupled_rotor_probability for joint i.
+inline void randomCoupledRotorsOfJoint(std::mt19937& rng, const RandomRobotOptions& opt, RefRobot& robot, int i) {
+  const int n = static_cast<int>(robot.joints.size());
+  const int first = robot.floating_base ? 2 : 1;
+  const int parent = robot.joints[static_cast<std::size_t>(i - 1)].parent;
+  const auto parentOf = [&robot](int link) { return robot.joints[static_cast<std::size_t>(link - 1)].parent; };
+  const auto draw_mount = [&] {
+    return chance(rng, opt.foreign_mount_probability) ? std::uniform_int_distribution<int>(0, n)(rng) : parent;
+  };
+  const auto pick = [&rng](const std::vector<int>& candidates) {
+    return candidates[static_cast<std::size_t>(
+        std::uniform_int_distribution<int>(0, static_cast<int>(candidates.size()) - 1)(rng))];
+  };
+  const int kind = std::uniform_int_distribution<int>(0, 2)(rng);
+  std::vector<int> partners, belt_mounts;
+  for (int j = first; j <= n; ++j) {
+    if (j != i && (parentOf(j) == i || parentOf(j) == parent)) partners.push_back(j);
+  }
+  for (int link = parent; link >= 1;) {
+    link = parentOf(link);
+    belt_mounts.push_back(link);
+  }
+  if (kind == 0 && !partners.empty()) {
+    const int j = pick(partners);
+    const int mount = draw_mount();
+    for (int r = 0; r < 2; ++r) {
+      const double gamma_i = randomCouplingRatio(rng), gamma_j = randomCouplingRatio(rng);
+      robot.rotors.push_back(randomCoupledRotor(rng, mount, {{i, gamma_i}, {j, gamma_j}}));
+    }
+  } else if (kind == 1 && !belt_mounts.empty()) {
+    const int mount = pick(belt_mounts);
+    std::vector<std::pair<int, double>> coupling = {{i, randomCouplingRatio(rng)}};
+    for (int link = parent; link != mount; link = parentOf(link)) {
+      if (link >= first && chance(rng, 0.5)) coupling.emplace_back(link, randomCouplingRatio(rng));
+    }
+    robot.rotors.push_back(randomCoupledRotor(rng, mount, std::move(coupling)));
+  } else {
+    const int count = std::uniform_int_distribution<int>(1, 2)(rng);
+    for (int r = 0; r < count; ++r) {
+      const int mount = draw_mount();
+      const double gamma = randomCouplingRatio(rng);
+      robot.rotors.push_back(randomCoupledRotor(rng, mount, {{i, gamma}}));
+    }
+  }
+}
+
+// RandomRobotOptions::mimic_probability for joints first+1..n.
+inline void randomMimicJoints(std::mt19937& rng, const RandomRobotOptions& opt, RefRobot& robot) {
+  const int n = static_cast<int>(robot.joints.size());
+  const int first = robot.floating_base ? 2 : 1;
+  for (int i = first + 1; i <= n; ++i) {
+    if (!chance(rng, opt.mimic_probability)) continue;
+    std::vector<int> sources;
+    for (int j = first; j < i; ++j) {
+      if (robot.joints[static_cast<std::size_t>(j - 1)].mimic == 0) sources.push_back(j);
+    }
+    RefJoint& joint = robot.joints[static_cast<std::size_t>(i - 1)];
+    joint.mimic = sources[static_cast<std::size_t>(
+        std::uniform_int_distribution<int>(0, static_cast<int>(sources.size()) - 1)(rng))];
+    joint.mimic_multiplier = (chance(rng, 0.5) ? -1.0 : 1.0) * uniform(rng, 0.5, 2.0);
+    joint.mimic_offset = uniform(rng, -1.0, 1.0);
+  }
+}
+
+// The draws of the options that are off by default, after all the others; none when off.
+inline void randomTransmissionsAndMimics(std::mt19937& rng, const RandomRobotOptions& opt, RefRobot& robot) {
+  if (opt.coupled_rotor_probability > 0.0) {
+    for (int i = robot.floating_base ? 2 : 1; i <= static_cast<int>(robot.joints.size()); ++i) {
+      if (chance(rng, opt.coupled_rotor_probability)) randomCoupledRotorsOfJoint(rng, opt, robot, i);
+    }
+  }
+  if (opt.mimic_probability > 0.0) randomMimicJoints(rng, opt, robot);
+}
+
 }  // namespace detail
 
 // Vector of n entries uniform in [-scale, scale].
@@ -175,8 +288,7 @@ inline RefRobot randomFloatingRobot(std::mt19937& rng, const RandomRobotOptions&
     joint.parent = opt.tree ? std::uniform_int_distribution<int>(1, i - 1)(rng) : i - 1;
     randomJointAndLink(rng, joint);
   }
-  if (!opt.rotors) return robot;
-  for (int i = 2; i <= n; ++i) {
+  for (int i = 2; opt.rotors && i <= n; ++i) {
     RefJoint& joint = robot.joints[static_cast<std::size_t>(i - 1)];
     if (chance(rng, opt.rotorless_probability)) continue;
     const double mount_kind = uniform(rng, 0.0, 1.0);
@@ -186,21 +298,23 @@ inline RefRobot randomFloatingRobot(std::mt19937& rng, const RandomRobotOptions&
                           : -1;
     randomRotor(rng, joint, i, [mount] { return mount; });
   }
+  randomTransmissionsAndMimics(rng, opt, robot);
   return robot;
 }
 
 }  // namespace detail
 
-// A random configuration: for a fixed base randomVector(rng, n, scale) (the same draws);
+// A random configuration: for a fixed base randomVector(rng, nq, scale) (the same draws);
 // for a floating one the trunk position uniform in [-scale, scale]^3, a uniformly
-// distributed unit quaternion, then the joints uniform in [-scale, scale].
+// distributed unit quaternion, then the joints uniform in [-scale, scale]. Mimic joints have
+// no entry (nq = configurationSize(robot)).
 inline Eigen::VectorXd randomConfiguration(std::mt19937& rng, const RefRobot& robot, double scale) {
-  const int n = static_cast<int>(robot.joints.size());
-  if (!robot.floating_base) return randomVector(rng, n, scale);
-  Eigen::VectorXd q(configurationSize(robot));
+  const int nq = configurationSize(robot);
+  if (!robot.floating_base) return randomVector(rng, nq, scale);
+  Eigen::VectorXd q(nq);
   q.head<3>() = randomVector(rng, 3, scale);
   q.segment<4>(3) = detail::randomUnitQuaternion(rng);
-  q.tail(n - 1) = randomVector(rng, n - 1, scale);
+  q.tail(nq - 7) = randomVector(rng, nq - 7, scale);
   return q;
 }
 
@@ -218,14 +332,14 @@ inline RefRobot randomRobot(std::mt19937& rng, const RandomRobotOptions& opt) {
     joint.parent = opt.tree ? std::uniform_int_distribution<int>(0, i - 1)(rng) : i - 1;
     randomJointAndLink(rng, joint);
   }
-  if (!opt.rotors) return robot;
-  for (int i = 1; i <= n; ++i) {
+  for (int i = 1; opt.rotors && i <= n; ++i) {
     RefJoint& joint = robot.joints[static_cast<std::size_t>(i - 1)];
     if (chance(rng, opt.rotorless_probability)) continue;
     randomRotor(rng, joint, i, [&rng, &opt, n] {
       return chance(rng, opt.foreign_mount_probability) ? std::uniform_int_distribution<int>(0, n)(rng) : -1;
     });
   }
+  randomTransmissionsAndMimics(rng, opt, robot);
   return robot;
 }
 

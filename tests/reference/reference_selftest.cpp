@@ -10,9 +10,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace geardyn_test {
@@ -894,7 +897,7 @@ TEST(ReferenceFloating, InverseDynamicsEqualsVirtualPowerOfMomentumRates) {
         for (int k = 0; k < nv; ++k) {
           const auto& virtual_body = virtual_motion[static_cast<std::size_t>(k)][b];
           tau(k) += force.dot(virtual_body.velocity) + moment.dot(virtual_body.angular_velocity);
-          if (body.spin_joint >= 0 && mode == RefMode::Approximate) {
+          if (!body.spin_row.empty() && mode == RefMode::Approximate) {
             tau(k) += body.axial_inertia * body.spin_rate.derivatives()(0) * virtual_body.spin_rate;
           }
         }
@@ -1053,7 +1056,7 @@ TEST(ReferenceFloating, FixedBaseLocalRouteMatchesOriginalFunctions) {
       for (const auto& body : detail::bodyMotionsAt(robot, q, qd, mode)) {
         energy += 0.5 * body.mass * body.velocity.squaredNorm() +
                   0.5 * body.angular_velocity.dot(body.inertia * body.angular_velocity);
-        if (body.spin_joint >= 0 && mode == RefMode::Approximate) {
+        if (!body.spin_row.empty() && mode == RefMode::Approximate) {
           energy += 0.5 * body.axial_inertia * body.spin_rate * body.spin_rate;
         }
       }
@@ -1091,6 +1094,754 @@ TEST(ReferenceFloating, RejectsInvalidInput) {
   EXPECT_THROW(potentialEnergy(on_world, q), std::invalid_argument);
   options.dof = 13;
   EXPECT_THROW(randomRobot(rng, options), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------
+// Coupled rotors (RefRobot::rotors) and mimic joints (RefJoint::mimic).
+
+// The test's own expansion of the mimic joints, from the joints' fields (each chain followed
+// joint by joint, not through mimicSource): the robot with every joint independent, its
+// configuration q_all(q), and M = d q_all / d q on velocities.
+struct FullJointSpace {
+  RefRobot all;
+  Eigen::VectorXd q_all;
+  Eigen::MatrixXd M;
+};
+
+// Row of joint i (first..n) in the velocities of the robot with every joint independent.
+int fullVelocityRow(const RefRobot& robot, int i) { return robot.floating_base ? i + 4 : i - 1; }
+
+FullJointSpace fullJointSpace(const RefRobot& robot, const Eigen::VectorXd& q) {
+  const int n = static_cast<int>(robot.joints.size()), first = robot.floating_base ? 2 : 1;
+  const int trunk_q = robot.floating_base ? 7 : 0, trunk_v = robot.floating_base ? 6 : 0;
+  std::vector<int> column(static_cast<std::size_t>(n + 1), -1);
+  int independent = 0;
+  for (int i = first; i <= n; ++i) {
+    if (robot.joints[static_cast<std::size_t>(i - 1)].mimic == 0) column[static_cast<std::size_t>(i)] = independent++;
+  }
+  const int nv = trunk_v + independent;
+  FullJointSpace f;
+  f.all = robot;
+  for (RefJoint& joint : f.all.joints) joint.mimic = 0;
+  f.q_all.resize(trunk_q + n - first + 1);
+  f.M = Eigen::MatrixXd::Zero(trunk_v + n - first + 1, nv);
+  if (robot.floating_base) {
+    f.q_all.head<7>() = q.head<7>();
+    f.M.topLeftCorner<6, 6>().setIdentity();
+  }
+  // q_i and dq_i/dv: an independent joint's own, or m (q_s, dq_s/dv) + (c, 0).
+  const auto joint = [&](int i, auto& self) -> std::pair<double, Eigen::VectorXd> {
+    const RefJoint& j = robot.joints[static_cast<std::size_t>(i - 1)];
+    if (j.mimic == 0) {
+      const int k = column[static_cast<std::size_t>(i)];
+      return {q(trunk_q + k), Eigen::VectorXd::Unit(nv, trunk_v + k)};
+    }
+    const auto [value, rate] = self(j.mimic, self);
+    return {j.mimic_multiplier * value + j.mimic_offset, j.mimic_multiplier * rate};
+  };
+  for (int i = first; i <= n; ++i) {
+    const auto [value, rate] = joint(i, joint);
+    f.q_all(trunk_q + i - first) = value;
+    f.M.row(fullVelocityRow(robot, i)) = rate.transpose();
+  }
+  return f;
+}
+
+// Gamma in v's columns, the rotors in allRotors' order: rotor r's row is the sum over its
+// entries (j, gamma) of gamma dq_j/dv (row j of M).
+Eigen::MatrixXd spinRows(const RefRobot& robot, const Eigen::MatrixXd& M) {
+  const std::vector<RefRotor> rotors = allRotors(robot);
+  Eigen::MatrixXd Gamma = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rotors.size()), M.cols());
+  for (std::size_t r = 0; r < rotors.size(); ++r) {
+    for (const auto& [j, gamma] : rotors[r].coupling) {
+      Gamma.row(static_cast<Eigen::Index>(r)) += gamma * M.row(fullVelocityRow(robot, j));
+    }
+  }
+  return Gamma;
+}
+
+RandomRobotOptions coupledOptionsFor(int seed) {
+  RandomRobotOptions opt;
+  opt.floating_base = seed % 3 == 2;
+  opt.dof = opt.floating_base ? 3 + seed % 6 : 2 + seed % 11;
+  opt.tree = seed % 2 == 1;
+  opt.prismatic_probability = seed % 5 == 0 ? 0.0 : 0.3;
+  opt.random_gravity = seed % 4 != 1;
+  opt.rotors = seed % 6 != 5;
+  opt.coupled_rotor_probability = seed % 7 == 3 ? 0.0 : 0.5;
+  opt.mimic_probability = seed % 4 == 0 ? 0.0 : 0.3;
+  return opt;
+}
+
+constexpr int kCoupledRobots = 108;  // 72 fixed-base chains and trees, 36 floating
+
+// The first `count` of them (every kind occurs in the first half).
+template <class Check>
+void forCoupledRobots(Check check, int count = kCoupledRobots) {
+  for (int seed = 0; seed < count; ++seed) {
+    SCOPED_TRACE("coupled seed " + std::to_string(seed));
+    std::mt19937 rng(static_cast<unsigned>(2000 + seed));
+    const RefRobot robot = randomRobot(rng, coupledOptionsFor(seed));
+    check(robot, rng);
+  }
+}
+
+// dT/dt at t = 0 along q0 (+) (t v + t^2/2 a), exactly: the kinetic energy summed body by
+// body over motions that carry their time derivatives (detail::bodyMotionsAlongCurve).
+double kineticEnergyRate(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                         const Eigen::VectorXd& a, RefMode mode) {
+  detail::TimeScalar energy(0.0);
+  for (const auto& body : detail::bodyMotionsAlongCurve(robot, q, v, a, mode).bodies) {
+    energy += 0.5 * body.mass * body.velocity.dot(body.velocity) +
+              0.5 * body.angular_velocity.dot(body.inertia * body.angular_velocity);
+    if (!body.spin_row.empty() && mode == RefMode::Approximate) {
+      energy += 0.5 * body.axial_inertia * body.spin_rate * body.spin_rate;
+    }
+  }
+  return energy.derivatives()(0);
+}
+
+TEST(ReferenceCoupled, MassMatrixSymmetricPositiveDefiniteEqualsBodyKineticEnergy) {
+  forCoupledRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      const Eigen::MatrixXd B = massMatrix(robot, q, mode);
+      ASSERT_EQ(B.rows(), nv);
+      EXPECT_TRUE(B == B.transpose());
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(B);
+      const double smallest = eigen.eigenvalues().minCoeff(), largest = eigen.eigenvalues().maxCoeff();
+      EXPECT_GT(smallest, 0.0);
+      EXPECT_LT(largest / smallest, 1e9) << "badly conditioned random robot";
+      const double quadratic = 0.5 * v.dot(B * v);
+      EXPECT_NEAR(kineticEnergy(robot, q, v, mode), quadratic, 1e-13 * std::max(1.0, quadratic));
+      EXPECT_NEAR(kineticEnergyFromBodyVelocities(robot, q, v, mode), quadratic, 1e-12 * std::max(1.0, quadratic));
+    }
+  });
+}
+
+// dB/dt by central differences along q (+) t v.
+TEST(ReferenceCoupled, MassMatrixRateMinusTwiceCoriolisIsSkewSymmetric) {
+  forCoupledRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
+    const double step = 1e-5;
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      const Eigen::MatrixXd rate = (massMatrix(robot, integrate(robot, q, step * v), mode) -
+                                    massMatrix(robot, integrate(robot, q, -step * v), mode)) /
+                                   (2 * step);
+      const Eigen::MatrixXd C = coriolisMatrix(robot, q, v, mode);
+      const double scale = std::max(1.0, rate.cwiseAbs().maxCoeff() + 2 * C.cwiseAbs().maxCoeff());
+      const Eigen::MatrixXd N = rate - 2 * C;
+      EXPECT_TRUE(near(N + N.transpose(), Eigen::MatrixXd::Zero(nv, nv), 1e-8 * scale));
+    }
+  });
+}
+
+// Power balance: v^T (tau - g) = dT/dt along q0 (+) (t v + t^2/2 a), dT/dt from the bodies'
+// motions (no B, no C).
+TEST(ReferenceCoupled, InverseDynamicsBalancesPower) {
+  forCoupledRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0),
+                          a = randomVector(rng, nv, 4.0);
+    const Eigen::VectorXd g = gravityVector(robot, q);
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      const Eigen::VectorXd tau = inverseDynamics(robot, q, v, a, mode);
+      const double power = v.dot(tau - g), scale = std::max(1.0, v.cwiseAbs().dot((tau - g).cwiseAbs()));
+      EXPECT_NEAR(power, kineticEnergyRate(robot, q, v, a, mode), 1e-11 * scale);
+    }
+  });
+}
+
+// g = dU/dq: by automatic differentiation of U for a fixed base, by central differences of
+// U(q (+) t e_k) for a floating one.
+TEST(ReferenceCoupled, GravityIsGradientOfPotentialEnergy) {
+  using ADScalar = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+  forCoupledRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nq = configurationSize(robot), nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0);
+    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(nv);
+    if (robot.floating_base) {
+      const double step = 1e-6;
+      for (int k = 0; k < nv; ++k) {
+        const Eigen::VectorXd e = step * Eigen::VectorXd::Unit(nv, k);
+        gradient(k) =
+            (potentialEnergy(robot, integrate(robot, q, e)) - potentialEnergy(robot, integrate(robot, q, -e))) /
+            (2 * step);
+      }
+      EXPECT_TRUE(near(gravityVector(robot, q), gradient, 1e-7));
+      return;
+    }
+    Eigen::Matrix<ADScalar, Eigen::Dynamic, 1> q_ad(nq);
+    for (int k = 0; k < nq; ++k) q_ad(k) = ADScalar(q(k), nq, k);
+    const ADScalar U = potentialEnergy(robot, q_ad);
+    EXPECT_NEAR(U.value(), potentialEnergy(robot, q), 1e-13 * std::max(1.0, std::abs(U.value())));
+    if (U.derivatives().size() == nq) gradient = U.derivatives();
+    EXPECT_TRUE(near(gravityVector(robot, q), gradient, 1e-13));
+  });
+}
+
+// Approximate B = rigid B + Gamma^T diag(I_m) Gamma, the full matrix (Gamma in v's columns).
+TEST(ReferenceCoupled, ApproximateIsRigidPlusReflectedInertiaOfTheCouplingRows) {
+  forCoupledRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0);
+    const Eigen::MatrixXd Gamma = spinRows(robot, fullJointSpace(robot, q).M);
+    Eigen::VectorXd axial(Gamma.rows());
+    const std::vector<RefRotor> rotors = allRotors(robot);
+    for (std::size_t r = 0; r < rotors.size(); ++r) axial(static_cast<Eigen::Index>(r)) = rotors[r].axial;
+    const Eigen::MatrixXd expected =
+        massMatrix(robot, q, RefMode::Rigid) + Gamma.transpose() * axial.asDiagonal() * Gamma;
+    EXPECT_TRUE(near(massMatrix(robot, q, RefMode::Approximate), expected, 1e-13));
+  });
+}
+
+// Complete - Approximate is the rotor-link interaction of eq (23) with coupling rows:
+// sum_r I_m,r thetad_r z_r^T omega_M, i.e. I_m,r (gamma_r w_r^T + w_r gamma_r^T) with
+// w_r,k = z_r^T omega_M(e_k). omega_M(e_k) is link M's angular velocity when v = e_k, from
+// differentiating its pose (detail::bodyMotionsAt lists the links first, link M at M - 1).
+TEST(ReferenceCoupled, CompleteMinusApproximateIsRotorLinkCoupling) {
+  forCoupledRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0);
+    const Eigen::MatrixXd Gamma = spinRows(robot, fullJointSpace(robot, q).M);
+    const auto T = linkTransforms(robot, q);
+    std::vector<std::vector<detail::BodyMotion<double>>> unit_motions;
+    for (int k = 0; k < nv; ++k) {
+      unit_motions.push_back(detail::bodyMotionsAt(robot, q, Eigen::VectorXd::Unit(nv, k), RefMode::Rigid));
+    }
+    const std::vector<RefRotor> rotors = allRotors(robot);
+    Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(nv, nv);
+    for (std::size_t r = 0; r < rotors.size(); ++r) {
+      const RefRotor& rotor = rotors[r];
+      if (rotor.mount == 0) continue;  // the world does not turn
+      const Eigen::Vector3d z = T[static_cast<std::size_t>(rotor.mount)].topLeftCorner<3, 3>() * rotor.axis;
+      Eigen::VectorXd w(nv);
+      for (int k = 0; k < nv; ++k) {
+        const auto& mount = unit_motions[static_cast<std::size_t>(k)][static_cast<std::size_t>(rotor.mount - 1)];
+        w(k) = z.dot(mount.angular_velocity);
+      }
+      const Eigen::VectorXd gamma = Gamma.row(static_cast<Eigen::Index>(r)).transpose();
+      expected += rotor.axial * (gamma * w.transpose() + w * gamma.transpose());
+    }
+    const Eigen::MatrixXd complete = massMatrix(robot, q, RefMode::Complete);
+    const Eigen::MatrixXd difference = complete - massMatrix(robot, q, RefMode::Approximate);
+    EXPECT_TRUE(near(difference, expected, 1e-13 * complete.cwiseAbs().maxCoeff()));
+  });
+}
+
+// A joint's own rotor and the same rotor written as a RefRotor with the one entry
+// (i, k_r,i), after the coupled ones and in reverse joint order: only the order of the
+// bodies' sums differs.
+TEST(ReferenceCoupled, OneEntryRotorEqualsJointRotor) {
+  forCoupledRobots([](const RefRobot& robot, std::mt19937& rng) {
+    RefRobot moved = robot;
+    for (int i = static_cast<int>(robot.joints.size()); i >= 1; --i) {
+      RefJoint& joint = moved.joints[static_cast<std::size_t>(i - 1)];
+      if (!joint.has_rotor) continue;
+      RefRotor rotor;
+      rotor.mount = joint.rotor_mount < 0 ? joint.parent : joint.rotor_mount;
+      rotor.center = joint.rotor_center;
+      rotor.axis = joint.rotor_axis;
+      rotor.mass = joint.rotor_mass;
+      rotor.axial = joint.rotor_axial;
+      rotor.transverse = joint.rotor_transverse;
+      rotor.coupling = {{i, joint.gear_ratio}};
+      moved.rotors.push_back(rotor);
+      joint.has_rotor = false;
+    }
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
+    EXPECT_TRUE(near(gravityVector(moved, q), gravityVector(robot, q), 1e-13));
+    const double U = potentialEnergy(robot, q);
+    EXPECT_NEAR(potentialEnergy(moved, q), U, 1e-13 * std::max(1.0, std::abs(U)));
+    const RefMode drawn = kAllModes[rng() % 3];  // C, the costly one, in one mode per robot
+    EXPECT_TRUE(near(coriolisMatrix(moved, q, v, drawn), coriolisMatrix(robot, q, v, drawn), 1e-13)) << modeName(drawn);
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      EXPECT_TRUE(near(massMatrix(moved, q, mode), massMatrix(robot, q, mode), 1e-13));
+      const double energy = kineticEnergyFromBodyVelocities(robot, q, v, mode);
+      EXPECT_NEAR(kineticEnergyFromBodyVelocities(moved, q, v, mode), energy, 1e-13 * std::max(1.0, energy));
+      EXPECT_TRUE(near(momentum(moved, q, v, mode), momentum(robot, q, v, mode), 1e-13));
+    }
+  });
+}
+
+// A differential on a planar two-link arm (revolute joints about parallel z axes, gravity
+// along -y): rotors 1 and 2 with axes along z and the rows Gamma = [[a, b], [c, d]],
+// theta_1 = a q1 + b q2, theta_2 = c q1 + d q2, mounted on the base or on link 1.
+//   On the base: omega_r = thetad_r z, no rotor translates: B = B_arm + Gamma^T diag(I) Gamma in
+//   Complete and Approximate (the locked rotor does not move), B_arm in Rigid; g is the arm's.
+//   On link 1 at radius rho_r from joint 1's axis: v_r = qd1 z x r, omega_r = (qd1 + thetad_r) z,
+//   T_r = 1/2 mm_r rho_r^2 qd1^2 + 1/2 I_r (qd1 + gamma_r . qd)^2, so with u_r = e1 + gamma_r,
+//     Complete:    B = B_arm + sum_r (mm_r rho_r^2 e1 e1^T + I_r u_r u_r^T),
+//     Approximate: B = B_arm + sum_r (mm_r rho_r^2 + I_r) e1 e1^T + Gamma^T diag(I) Gamma,
+//     Rigid:       B = B_arm + sum_r (mm_r rho_r^2 + I_r) e1 e1^T,
+//   and g_1 gains g mm_r (x_r c1 - y_r s1) (the centre (x_r, y_r) in frame 1 at height
+//   x_r s1 + y_r c1). The transverse inertias never enter (omega_r is along z).
+// Either way the rotor terms are constant: C is the arm's, h = -m2 a1 l2 s2,
+// C = [[h qd2, h (qd1 + qd2)], [-h qd1, 0]].
+TEST(ReferenceCoupledRotor, DifferentialClosedForm) {
+  const double a1 = 0.6, l1 = 0.3, l2 = 0.25, m1 = 3.0, m2 = 2.0, I1 = 0.08, I2 = 0.05;
+  const double a = 40.0, b = -25.0, c = 30.0, d = 35.0;
+  const double Ir[2] = {3e-4, 2e-4}, mm[2] = {0.8, 1.1};
+  const Eigen::Vector3d centre[2] = {Eigen::Vector3d(0.1, 0.05, 0.1), Eigen::Vector3d(-0.08, 0.12, -0.05)};
+  for (int mount : {0, 1}) {
+    SCOPED_TRACE("rotors on link " + std::to_string(mount));
+    RefRobot robot;
+    robot.gravity = Eigen::Vector3d(0.0, -kGravity, 0.0);
+    RefJoint joint1 = revoluteZ(0, Eigen::Vector3d::Zero());
+    joint1.link_mass = m1;
+    joint1.link_com = Eigen::Vector3d(l1, 0.0, 0.0);
+    joint1.link_inertia = inertia(0.02, 0.09, I1, 0.0, 0.01, -0.01);
+    RefJoint joint2 = revoluteZ(1, Eigen::Vector3d(a1, 0.0, 0.0));
+    joint2.link_mass = m2;
+    joint2.link_com = Eigen::Vector3d(l2, 0.0, 0.0);
+    joint2.link_inertia = inertia(0.01, 0.06, I2, 0.0, -0.01, 0.01);
+    robot.joints = {joint1, joint2};
+    const double rows[2][2] = {{a, b}, {c, d}};
+    for (int r = 0; r < 2; ++r) {
+      RefRotor rotor;
+      rotor.mount = mount;
+      rotor.center = centre[r];
+      rotor.axis = Eigen::Vector3d::UnitZ();
+      rotor.mass = mm[r];
+      rotor.axial = Ir[r];
+      rotor.transverse = 1.7 * Ir[r];
+      rotor.coupling = {{1, rows[r][0]}, {2, rows[r][1]}};
+      robot.rotors.push_back(rotor);
+    }
+
+    const double q1 = 0.3, q2 = -1.1, qd1 = 0.8, qd2 = -1.7;
+    const double c1 = std::cos(q1), s1 = std::sin(q1), c2 = std::cos(q2), s2 = std::sin(q2), c12 = std::cos(q1 + q2);
+    const Eigen::VectorXd q = vector2(q1, q2), qd = vector2(qd1, qd2), qdd = vector2(-0.5, 1.9);
+    const double b11 = I1 + m1 * l1 * l1 + I2 + m2 * (a1 * a1 + l2 * l2 + 2 * a1 * l2 * c2);
+    const double b12 = I2 + m2 * (l2 * l2 + a1 * l2 * c2);
+    const Eigen::MatrixXd B_arm = matrix2(b11, b12, b12, I2 + m2 * l2 * l2);
+    const Eigen::MatrixXd Gamma = matrix2(a, b, c, d);
+    const Eigen::MatrixXd reflected = Gamma.transpose() * vector2(Ir[0], Ir[1]).asDiagonal() * Gamma;
+    const Eigen::MatrixXd e1e1 = matrix2(1.0, 0.0, 0.0, 0.0);
+    Eigen::MatrixXd complete = B_arm + reflected, approximate = B_arm + reflected, rigid = B_arm;
+    Eigen::VectorXd g = kGravity * vector2((m1 * l1 + m2 * a1) * c1 + m2 * l2 * c12, m2 * l2 * c12);
+    if (mount == 1) {
+      complete = B_arm;
+      for (int r = 0; r < 2; ++r) {
+        const double rho2 = centre[r].head<2>().squaredNorm();
+        const Eigen::Vector2d u(1.0 + rows[r][0], rows[r][1]);
+        complete += mm[r] * rho2 * e1e1 + Ir[r] * u * u.transpose();
+        rigid += (mm[r] * rho2 + Ir[r]) * e1e1;
+        g(0) += kGravity * mm[r] * (centre[r].x() * c1 - centre[r].y() * s1);
+      }
+      approximate = rigid + reflected;
+    }
+    const double h = -m2 * a1 * l2 * s2;
+    const Eigen::MatrixXd C = matrix2(h * qd2, h * (qd1 + qd2), -h * qd1, 0.0);
+    const Eigen::MatrixXd expected[3] = {complete, approximate, rigid};
+    for (int m = 0; m < 3; ++m) {
+      const RefMode mode = kAllModes[m];
+      SCOPED_TRACE(modeName(mode));
+      const Eigen::MatrixXd& B = expected[m];
+      EXPECT_TRUE(near(massMatrix(robot, q, mode), B, 1e-14));
+      EXPECT_TRUE(near(coriolisMatrix(robot, q, qd, mode), C, 1e-13));
+      EXPECT_TRUE(near(inverseDynamics(robot, q, qd, qdd, mode), B * qdd + C * qd + g, 1e-13));
+      EXPECT_NEAR(kineticEnergyFromBodyVelocities(robot, q, qd, mode), 0.5 * qd.dot(B * qd), 1e-13);
+    }
+    EXPECT_TRUE(near(gravityVector(robot, q), g, 1e-14));
+  }
+}
+
+// Two prismatic joints along x, joint 2 on link 1 and a mimic of joint 1: q2 = m q1 + c.
+// Nothing turns; link 1 (and the rotor it carries) moves with qd1, link 2 with (1 + m) qd1.
+// Rotor 2 (joint 2's own, on link 1, axis z, k rad/m) spins at k qd2 = k m qd1; a RefRotor
+// on the base coupled to the mimic joint 2 with gamma spins at gamma m qd1. So
+//   T = 1/2 [m1 + mr + m2 (1 + m)^2 + k^2 m^2 I_m + gamma^2 m^2 I_b] qd1^2   (Complete = Approximate),
+//   Rigid drops the two spins; U = -g_0 . sum of mass times centre, g = -g_0x (m1 + mr + m2 (1 + m)),
+//   C = 0, tau = B qdd + g; and the spin momentum k m qd1 I_m z (Complete) is the only angular
+//   momentum Complete adds to Rigid (the rotor on the base is the world's).
+TEST(ReferenceMimic, PrismaticPairClosedForm) {
+  const double m1 = 2.5, m2 = 1.5, mr = 0.7, mb = 0.9, k = 300.0, Im = 5e-5, gamma = -120.0, Ib = 8e-5;
+  const double mult = -1.6, offset = 0.35, d0 = 0.4;
+  const Eigen::Vector3d com1(0.1, 0.2, -0.05), com2(0.3, -0.1, 0.02), e(0.05, 0.1, 0.0), base_centre(0.2, -0.3, 0.4);
+  RefRobot robot;
+  robot.gravity = Eigen::Vector3d(-3.0, -9.0, 1.5);
+  RefJoint joint1;
+  joint1.prismatic = true;
+  joint1.axis = Eigen::Vector3d::UnitX();
+  joint1.p0 = Eigen::Vector3d(0.0, 0.2, 0.0);
+  joint1.link_mass = m1;
+  joint1.link_com = com1;
+  joint1.link_inertia = inertia(0.1, 0.2, 0.3, 0.01, 0.0, 0.02);
+  RefJoint joint2 = joint1;
+  joint2.parent = 1;
+  joint2.p0 = Eigen::Vector3d(d0, 0.0, 0.1);
+  joint2.link_mass = m2;
+  joint2.link_com = com2;
+  joint2.mimic = 1;
+  joint2.mimic_multiplier = mult;
+  joint2.mimic_offset = offset;
+  addRotor(joint2, -1, e, Eigen::Vector3d::UnitZ(), k, Im, 7e-5, mr);
+  robot.joints = {joint1, joint2};
+  RefRotor base_rotor;
+  base_rotor.center = base_centre;
+  base_rotor.axis = Eigen::Vector3d(0.0, 0.6, 0.8);
+  base_rotor.mass = mb;
+  base_rotor.axial = Ib;
+  base_rotor.transverse = 1e-4;
+  base_rotor.coupling = {{2, gamma}};
+  robot.rotors = {base_rotor};
+  ASSERT_EQ(configurationSize(robot), 1);
+  ASSERT_EQ(velocitySize(robot), 1);
+  EXPECT_EQ(configurationIndex(robot, 2), 0);
+
+  const double q1 = 0.45, qd1 = -1.3, qdd1 = 2.2;
+  const double q2 = mult * q1 + offset;
+  const Eigen::VectorXd q = vector1(q1), qd = vector1(qd1), qdd = vector1(qdd1);
+  const double rigid = m1 + mr + m2 * (1 + mult) * (1 + mult);
+  const double complete = rigid + k * k * mult * mult * Im + gamma * gamma * mult * mult * Ib;
+  const Eigen::Vector3d origin1(q1, 0.2, 0.0), origin2 = origin1 + Eigen::Vector3d(d0 + q2, 0.0, 0.1);
+  const double U =
+      -robot.gravity.dot(m1 * (origin1 + com1) + mr * (origin1 + e) + m2 * (origin2 + com2) + mb * base_centre);
+  const double g = -robot.gravity.x() * (m1 + mr + m2 * (1 + mult));
+  EXPECT_NEAR(potentialEnergy(robot, q), U, 1e-14);
+  EXPECT_TRUE(near(gravityVector(robot, q), vector1(g), 1e-14));
+  const auto T = linkTransforms(robot, q);
+  ASSERT_EQ(T.size(), 3u);
+  EXPECT_TRUE(near(T[2].topRightCorner<3, 1>(), origin2, 1e-15));
+  EXPECT_TRUE(near(T[2].topLeftCorner<3, 3>(), Eigen::Matrix3d::Identity(), 0.0));
+  for (RefMode mode : kAllModes) {
+    SCOPED_TRACE(modeName(mode));
+    const double b = mode == RefMode::Rigid ? rigid : complete;
+    EXPECT_TRUE(near(massMatrix(robot, q, mode), vector1(b), 1e-14));
+    EXPECT_TRUE(near(coriolisMatrix(robot, q, qd, mode), vector1(0.0), 1e-14));
+    EXPECT_TRUE(near(inverseDynamics(robot, q, qd, qdd, mode), vector1(b * qdd1 + g), 1e-14));
+    EXPECT_NEAR(kineticEnergyFromBodyVelocities(robot, q, qd, mode), 0.5 * b * qd1 * qd1, 1e-14);
+    const Eigen::Matrix<double, 6, 1> h = momentum(robot, q, qd, mode);
+    EXPECT_TRUE(near(h.head<3>(), Eigen::Vector3d((m1 + mr + m2 * (1 + mult)) * qd1, 0.0, 0.0), 1e-14));
+    const Eigen::Vector3d spin = mode == RefMode::Complete ? Eigen::Vector3d(0.0, 0.0, k * mult * qd1 * Im)
+                                                           : Eigen::Vector3d::Zero();
+    EXPECT_TRUE(near(h.tail<3>() - momentum(robot, q, qd, RefMode::Rigid).tail<3>(), spin, 1e-15));
+  }
+}
+
+// Sizes, indices and final sources with a chain of mimics, fixed and floating.
+TEST(ReferenceMimic, SizesIndicesAndChains) {
+  RefRobot robot;
+  robot.joints.resize(5);
+  for (int i = 2; i <= 5; ++i) robot.joints[static_cast<std::size_t>(i - 1)].parent = i - 1;
+  robot.joints[2].mimic = 1;  // q3 = 2 q1 + 0.5
+  robot.joints[2].mimic_multiplier = 2.0;
+  robot.joints[2].mimic_offset = 0.5;
+  robot.joints[4].mimic = 3;  // q5 = -0.5 q3 + 0.1 = -q1 - 0.15
+  robot.joints[4].mimic_multiplier = -0.5;
+  robot.joints[4].mimic_offset = 0.1;
+  EXPECT_EQ(configurationSize(robot), 3);
+  EXPECT_EQ(velocitySize(robot), 3);
+  const int fixed_indices[5] = {0, 1, 0, 2, 0};
+  for (int i = 1; i <= 5; ++i) {
+    EXPECT_EQ(configurationIndex(robot, i), fixed_indices[i - 1]) << "joint " << i;
+    EXPECT_EQ(velocityIndex(robot, i), fixed_indices[i - 1]) << "joint " << i;
+  }
+  const MimicSource source = mimicSource(robot, 5);
+  EXPECT_EQ(source.joint, 1);
+  EXPECT_DOUBLE_EQ(source.multiplier, -1.0);
+  EXPECT_DOUBLE_EQ(source.offset, 0.1 - 0.5 * 0.5);
+  const Eigen::VectorXd q = vector3(0.7, -0.2, 1.1);
+  const Eigen::VectorXd q_all = fullJointSpace(robot, q).q_all;
+  EXPECT_TRUE(near(q_all, (Eigen::VectorXd(5) << 0.7, -0.2, 1.9, 1.1, -0.85).finished(), 1e-15));
+  EXPECT_TRUE(near(detail::expandConfiguration(robot, detail::mimicExpansion(robot), q), q_all, 1e-15));
+
+  robot.floating_base = true;
+  robot.joints[2].mimic = 2;
+  EXPECT_EQ(configurationSize(robot), 7 + 2);
+  EXPECT_EQ(velocitySize(robot), 6 + 2);
+  const int floating_q[4] = {7, 7, 8, 7}, floating_v[4] = {6, 6, 7, 6};  // joints 2..5
+  for (int i = 2; i <= 5; ++i) {
+    EXPECT_EQ(configurationIndex(robot, i), floating_q[i - 2]) << "joint " << i;
+    EXPECT_EQ(velocityIndex(robot, i), floating_v[i - 2]) << "joint " << i;
+  }
+}
+
+// On random robots: the oracle's mimic functions against the robot with every joint
+// independent at the test's own expansion: B = M^T B_all M, g = M^T g_all, the Christoffel
+// C = M^T C_all(M v) M (the oracle differentiates in the independent coordinates), tau =
+// M^T tau_all, dB/dq_k = M^T (sum_l dB_all/dq_l M_lk) M for a fixed base, the energies,
+// momentum and link poses, and integrate commuting with the expansion.
+TEST(ReferenceMimic, ChainRuleThroughFullJointSpace) {
+  int mimic_robots = 0;
+  forCoupledRobots([&mimic_robots](const RefRobot& robot, std::mt19937& rng) {
+    const int nv = velocitySize(robot);
+    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0),
+                          a = randomVector(rng, nv, 4.0), delta = randomVector(rng, nv, 0.5);
+    const FullJointSpace f = fullJointSpace(robot, q);
+    const Eigen::MatrixXd& M = f.M;
+    mimic_robots += M.rows() > M.cols();
+    const Eigen::VectorXd v_all = M * v, a_all = M * a;
+    EXPECT_TRUE(near(gravityVector(robot, q), M.transpose() * gravityVector(f.all, f.q_all), 1e-12));
+    EXPECT_NEAR(potentialEnergy(robot, q), potentialEnergy(f.all, f.q_all), 1e-12);
+    const auto T = linkTransforms(robot, q), T_all = linkTransforms(f.all, f.q_all);
+    ASSERT_EQ(T.size(), robot.joints.size() + 1);
+    for (std::size_t i = 0; i < T.size(); ++i) EXPECT_TRUE(near(T[i], T_all[i], 1e-14)) << "link " << i;
+    EXPECT_TRUE(
+        near(fullJointSpace(robot, integrate(robot, q, delta)).q_all, integrate(f.all, f.q_all, M * delta), 1e-14));
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      EXPECT_TRUE(near(massMatrix(robot, q, mode), M.transpose() * massMatrix(f.all, f.q_all, mode) * M, 1e-12));
+      const double energy = kineticEnergy(f.all, f.q_all, v_all, mode);
+      EXPECT_NEAR(kineticEnergy(robot, q, v, mode), energy, 1e-12 * std::max(1.0, energy));
+      EXPECT_NEAR(kineticEnergyFromBodyVelocities(robot, q, v, mode), energy, 1e-12 * std::max(1.0, energy));
+      EXPECT_TRUE(near(momentum(robot, q, v, mode), momentum(f.all, f.q_all, v_all, mode), 1e-12));
+    }
+    // The costly ones, built on dB/dq, in one mode per robot.
+    const RefMode mode = kAllModes[rng() % 3];
+    SCOPED_TRACE(modeName(mode));
+    EXPECT_TRUE(near(coriolisMatrix(robot, q, v, mode),
+                     M.transpose() * coriolisMatrix(f.all, f.q_all, v_all, mode) * M, 1e-11));
+    EXPECT_TRUE(near(inverseDynamics(robot, q, v, a, mode),
+                     M.transpose() * inverseDynamics(f.all, f.q_all, v_all, a_all, mode), 1e-11));
+    if (robot.floating_base) return;
+    const std::vector<Eigen::MatrixXd> dB = massMatrixPartials(robot, q, mode);
+    const std::vector<Eigen::MatrixXd> dB_all = massMatrixPartials(f.all, f.q_all, mode);
+    for (int k = 0; k < nv; ++k) {
+      Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(M.rows(), M.rows());
+      for (Eigen::Index l = 0; l < M.rows(); ++l) expected += dB_all[static_cast<std::size_t>(l)] * M(l, k);
+      EXPECT_TRUE(near(dB[static_cast<std::size_t>(k)], M.transpose() * expected * M, 1e-11)) << "q_" << k;
+    }
+  }, kCoupledRobots / 2);
+  EXPECT_GT(mimic_robots, kCoupledRobots / 6);
+}
+
+// A mimic with multiplier 1 and offset 0 of a welded-equivalent case: a new last joint n + 1
+// copying joint i's placement and axis on i's parent, q_{n+1} = q_i, makes link n + 1 move
+// as if welded to link i (`mimic`). `welded` is the same robot with joint n + 1 an
+// independent joint on link i at the identity placement, to be held at q = 0 with no
+// velocity. Link n + 1's own rotor (on i's parent, theta = k q_{n+1}) becomes there a
+// RefRotor with the row (i, k), and a RefRotor on link n + 1 coupled to joint n + 1 one
+// coupled to joint i.
+struct WeldedPair {
+  RefRobot mimic, welded;
+};
+
+WeldedPair unitMimicAndWeldedLink(const RefRobot& robot, int i, std::mt19937& rng) {
+  const int n = static_cast<int>(robot.joints.size());
+  const RefJoint& copied = robot.joints[static_cast<std::size_t>(i - 1)];
+  RefJoint extra = copied;
+  extra.has_rotor = false;
+  extra.mimic = 0;
+  extra.mimic_multiplier = 1.0;
+  extra.mimic_offset = 0.0;
+  detail::randomJointAndLink(rng, extra);  // a new link (its placement is overwritten below)
+  RefRotor own;
+  own.mount = copied.parent;
+  own.center = detail::randomOffset(rng, 0.05, 0.3);
+  own.axis = detail::randomUnitVector(rng);
+  own.mass = 0.5;
+  own.axial = 2e-4;
+  own.transverse = 3e-4;
+  const double k = -45.0, gamma = 30.0;
+  RefRotor riding = own;
+  riding.mount = n + 1;
+  riding.axis = detail::randomUnitVector(rng);
+
+  RefRobot mimic = robot, welded = robot;
+  RefJoint& m = mimic.joints.emplace_back(extra);
+  m.prismatic = copied.prismatic;
+  m.parent = copied.parent;
+  m.R0 = copied.R0;
+  m.p0 = copied.p0;
+  m.axis = copied.axis;
+  m.mimic = i;
+  addRotor(m, own.mount, own.center, own.axis, k, own.axial, own.transverse, own.mass);
+  riding.coupling = {{n + 1, gamma}};
+  mimic.rotors.push_back(riding);
+  RefJoint& w = welded.joints.emplace_back(extra);
+  w.prismatic = false;
+  w.parent = i;
+  w.R0 = Eigen::Matrix3d::Identity();
+  w.p0 = Eigen::Vector3d::Zero();
+  own.coupling = {{i, k}};
+  riding.coupling = {{i, gamma}};
+  welded.rotors.push_back(own);
+  welded.rotors.push_back(riding);
+  return {mimic, welded};
+}
+
+// The mimic robot of unitMimicAndWeldedLink gives the welded one's B, C, g, tau (their
+// leading block), energies, momentum and poses.
+TEST(ReferenceMimic, UnitMimicMatchesWeldedLink) {
+  forCoupledRobots([](const RefRobot& robot, std::mt19937& rng) {
+    const int n = static_cast<int>(robot.joints.size());
+    const int i = std::uniform_int_distribution<int>(robot.floating_base ? 2 : 1, n)(rng);
+    const WeldedPair pair = unitMimicAndWeldedLink(robot, i, rng);
+    const RefRobot &mimic = pair.mimic, &welded = pair.welded;
+    const int nv = velocitySize(mimic);
+    ASSERT_EQ(velocitySize(welded), nv + 1);
+    const Eigen::VectorXd q = randomConfiguration(rng, mimic, 2.0), v = randomVector(rng, nv, 2.0),
+                          a = randomVector(rng, nv, 4.0);
+    const auto held = [](const Eigen::VectorXd& x) { return (Eigen::VectorXd(x.size() + 1) << x, 0.0).finished(); };
+    const Eigen::VectorXd q_w = held(q), v_w = held(v), a_w = held(a);
+    EXPECT_TRUE(near(gravityVector(mimic, q), gravityVector(welded, q_w).head(nv), 1e-12));
+    EXPECT_NEAR(potentialEnergy(mimic, q), potentialEnergy(welded, q_w), 1e-12);
+    const auto T = linkTransforms(mimic, q), T_w = linkTransforms(welded, q_w);
+    for (int link = 0; link <= n + 1; ++link) EXPECT_TRUE(near(T[link], T_w[link], 1e-14)) << "link " << link;
+    for (RefMode mode : kAllModes) {
+      SCOPED_TRACE(modeName(mode));
+      EXPECT_TRUE(near(massMatrix(mimic, q, mode), massMatrix(welded, q_w, mode).topLeftCorner(nv, nv), 1e-12));
+      const double energy = kineticEnergyFromBodyVelocities(welded, q_w, v_w, mode);
+      EXPECT_NEAR(kineticEnergyFromBodyVelocities(mimic, q, v, mode), energy, 1e-12 * std::max(1.0, energy));
+      EXPECT_TRUE(near(momentum(mimic, q, v, mode), momentum(welded, q_w, v_w, mode), 1e-12));
+    }
+    // The costly ones, built on dB/dq, in one mode per robot.
+    const RefMode mode = kAllModes[rng() % 3];
+    SCOPED_TRACE(modeName(mode));
+    EXPECT_TRUE(near(coriolisMatrix(mimic, q, v, mode),
+                     coriolisMatrix(welded, q_w, v_w, mode).topLeftCorner(nv, nv), 1e-11));
+    EXPECT_TRUE(near(inverseDynamics(mimic, q, v, a, mode),
+                     inverseDynamics(welded, q_w, v_w, a_w, mode).head(nv), 1e-11));
+  }, kCoupledRobots / 2);
+}
+
+// std::invalid_argument whose message contains `expected`, from massMatrix.
+::testing::AssertionResult rejected(const RefRobot& robot, const std::string& expected) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(configurationSize(robot));
+  if (robot.floating_base) q(6) = 1.0;
+  try {
+    massMatrix(robot, q, RefMode::Complete);
+  } catch (const std::invalid_argument& error) {
+    if (std::string(error.what()).find(expected) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "message \"" << error.what() << "\" lacks \"" << expected << "\"";
+  }
+  return ::testing::AssertionFailure() << "accepted; expected \"" << expected << "\"";
+}
+
+TEST(ReferenceCoupledRotor, RejectsInvalidRotors) {
+  for (bool floating : {false, true}) {
+    SCOPED_TRACE(floating ? "floating" : "fixed");
+    std::mt19937 rng(11);
+    RandomRobotOptions options;
+    options.dof = 4;
+    options.floating_base = floating;
+    RefRobot good = randomRobot(rng, options);
+    RefRotor rotor;
+    rotor.mount = 2;
+    rotor.coupling = {{3, 10.0}, {4, -5.0}};
+    good.rotors = {rotor};
+    EXPECT_FALSE(rejected(good, ""));
+    const auto with = [&good](auto change) {
+      RefRobot bad = good;
+      change(bad.rotors[0]);
+      return bad;
+    };
+    EXPECT_TRUE(rejected(with([](RefRotor& r) { r.coupling[1].first = 0; }), "joint 0: the joint must be in 1..n"));
+    EXPECT_TRUE(rejected(with([](RefRotor& r) { r.coupling[1].first = 5; }), "joint 5: the joint must be in 1..n"));
+    EXPECT_TRUE(rejected(with([](RefRotor& r) { r.coupling.clear(); }), "rotors[0]: the coupling row is empty"));
+    EXPECT_TRUE(
+        rejected(with([](RefRotor& r) { r.axis = Eigen::Vector3d(0.0, 0.0, 1.1); }), "axis must be a unit vector"));
+    EXPECT_TRUE(rejected(with([](RefRotor& r) { r.mount = -1; }), "mount must be a link in 0..n"));
+    EXPECT_TRUE(rejected(with([](RefRotor& r) { r.mount = 5; }), "mount must be a link in 0..n"));
+    EXPECT_TRUE(rejected(with([](RefRotor& r) { r.coupling[0].second = std::nan(""); }), "the ratio must be finite"));
+    const bool free_flyer_rejected = static_cast<bool>(
+        rejected(with([](RefRotor& r) { r.coupling[0].first = 1; }), "the free-flyer of a floating base cannot drive"));
+    EXPECT_EQ(free_flyer_rejected, floating);
+  }
+}
+
+TEST(ReferenceMimic, RejectsInvalidMimicJoints) {
+  for (bool floating : {false, true}) {
+    SCOPED_TRACE(floating ? "floating" : "fixed");
+    std::mt19937 rng(12);
+    RandomRobotOptions options;
+    options.dof = 4;
+    options.floating_base = floating;
+    const RefRobot robot = randomRobot(rng, options);
+    const auto with = [&robot](int joint, int source) {
+      RefRobot changed = robot;
+      changed.joints[static_cast<std::size_t>(joint - 1)].mimic = source;
+      return changed;
+    };
+    EXPECT_FALSE(rejected(with(4, 3), ""));
+    EXPECT_TRUE(rejected(with(3, 5), "joint 3: mimic source must be another joint, in 1..n"));
+    EXPECT_TRUE(rejected(with(3, -1), "joint 3: mimic source must be another joint, in 1..n"));
+    EXPECT_TRUE(rejected(with(3, 3), "joint 3: mimic source must be another joint, in 1..n"));
+    RefRobot cycle = with(3, 4);
+    cycle.joints[3].mimic = 3;
+    EXPECT_TRUE(rejected(cycle, "a mimic cycle"));
+    RefRobot infinite = with(4, 3);
+    infinite.joints[3].mimic_multiplier = std::numeric_limits<double>::infinity();
+    EXPECT_TRUE(rejected(infinite, "mimic_multiplier and mimic_offset must be finite"));
+    const std::string free_flyer = "the free-flyer of a floating base cannot be a mimic ";
+    EXPECT_EQ(static_cast<bool>(rejected(with(1, 2), "joint 1: " + free_flyer + "joint")), floating);
+    EXPECT_EQ(static_cast<bool>(rejected(with(3, 1), "joint 3: " + free_flyer + "source")), floating);
+    // The mimic joint has no coordinate: q with one entry per joint is refused.
+    const RefRobot mimic = with(4, 3);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(configurationSize(mimic) + 1);
+    const Eigen::VectorXd v = Eigen::VectorXd::Zero(velocitySize(mimic));
+    const Eigen::VectorXd too_long = Eigen::VectorXd::Zero(v.size() + 1);
+    if (floating) q(6) = 1.0;
+    EXPECT_THROW(massMatrix(mimic, q, RefMode::Complete), std::invalid_argument);
+    EXPECT_THROW(linkTransforms(mimic, q), std::invalid_argument);
+    q.conservativeResize(configurationSize(mimic));
+    EXPECT_NO_THROW(coriolisMatrix(mimic, q, v, RefMode::Complete));
+    EXPECT_THROW(coriolisMatrix(mimic, q, too_long, RefMode::Complete), std::invalid_argument);
+    EXPECT_THROW(kineticEnergyFromBodyVelocities(mimic, q, too_long, RefMode::Complete), std::invalid_argument);
+  }
+}
+
+// The options draw after all the others: the joints, links and joints' own rotors of a seed
+// are those it draws with the options off (mimic fields aside); and every promised kind occurs:
+// differentials (two entries over a joint and its child or sibling), belts (a mount above the
+// first entry's parent), several rotors on one joint, mimic joints.
+TEST(ReferenceGenerator, CoupledRotorsAndMimicJointsDrawnAfterEverythingElse) {
+  int differentials = 0, belts = 0, several = 0, mimics = 0;
+  for (int seed = 0; seed < kCoupledRobots; ++seed) {
+    SCOPED_TRACE("coupled seed " + std::to_string(seed));
+    const RandomRobotOptions opt = coupledOptionsFor(seed);
+    RandomRobotOptions off = opt;
+    off.coupled_rotor_probability = 0.0;
+    off.mimic_probability = 0.0;
+    std::mt19937 rng(static_cast<unsigned>(2000 + seed)), rng_off(static_cast<unsigned>(2000 + seed));
+    const RefRobot robot = randomRobot(rng, opt), plain = randomRobot(rng_off, off);
+    EXPECT_TRUE(plain.rotors.empty());
+    ASSERT_EQ(robot.joints.size(), plain.joints.size());
+    const int n = static_cast<int>(robot.joints.size());
+    for (int i = 1; i <= n; ++i) {
+      const RefJoint& a = robot.joints[static_cast<std::size_t>(i - 1)];
+      const RefJoint& b = plain.joints[static_cast<std::size_t>(i - 1)];
+      EXPECT_EQ(b.mimic, 0);
+      mimics += a.mimic != 0;
+      const bool same = a.prismatic == b.prismatic && a.parent == b.parent && a.R0 == b.R0 && a.p0 == b.p0 &&
+                        a.axis == b.axis && a.link_mass == b.link_mass && a.link_com == b.link_com &&
+                        a.link_inertia == b.link_inertia && a.has_rotor == b.has_rotor &&
+                        a.gear_ratio == b.gear_ratio && a.rotor_axial == b.rotor_axial &&
+                        a.rotor_transverse == b.rotor_transverse && a.rotor_mass == b.rotor_mass &&
+                        a.rotor_mount == b.rotor_mount && a.rotor_center == b.rotor_center &&
+                        a.rotor_axis == b.rotor_axis;
+      EXPECT_TRUE(same) << "joint " << i;
+    }
+    const auto parent = [&robot](int link) { return robot.joints[static_cast<std::size_t>(link - 1)].parent; };
+    std::vector<int> rotors_of_joint(static_cast<std::size_t>(n + 1), 0);
+    for (const RefRotor& rotor : allRotors(robot)) {
+      for (const auto& entry : rotor.coupling) ++rotors_of_joint[static_cast<std::size_t>(entry.first)];
+    }
+    for (int i = 1; i <= n; ++i) several += rotors_of_joint[static_cast<std::size_t>(i)] >= 2;
+    for (const RefRotor& rotor : robot.rotors) {
+      const int i = rotor.coupling[0].first;
+      if (rotor.coupling.size() == 2) {
+        const int j = rotor.coupling[1].first;
+        differentials += parent(j) == i || parent(j) == parent(i);
+      }
+      for (int link = parent(i); link >= 1;) {
+        link = parent(link);
+        belts += link == rotor.mount;
+      }
+    }
+  }
+  EXPECT_GT(differentials, 10);
+  EXPECT_GT(belts, 10);
+  EXPECT_GT(several, 10);
+  EXPECT_GT(mimics, 10);
 }
 
 }  // namespace selftest

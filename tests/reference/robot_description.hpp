@@ -29,10 +29,30 @@
 // Joint 1's R0, p0, axis and prismatic fields are ignored, it has no rotor, and every
 // other joint has parent >= 1. Rotors of joints 2..n may be mounted on any link 0..n,
 // the trunk (link 1) included: hip motors in a trunk.
+//
+// Coupled rotors (RefRobot::rotors, RefRotor): rotors beside the joints' own, each on a
+// mount link M (0..n) and turning relative to it by theta_r = sum_j gamma_rj q_j over its
+// coupling row (differentials, belts, several rotors per joint), so that
+//   omega_r = omega_M + (sum_j gamma_rj dq_j/dt) z_r.
+// A joint's own rotor (has_rotor) is the one-entry row gamma_ri = k_r,i (allRotors below).
+// Coupling entries name joints 1..n, never a floating base's free-flyer; they may name a
+// mimic joint (theta_r then uses that joint's q_j = m q_s + c).
+//
+// Mimic joints (RefJoint::mimic = s != 0): q_i = m q_s + c, dq_i/dt = m dq_s/dt, with m, c
+// the joint's mimic_multiplier and mimic_offset; a mimic of a mimic resolves to its final
+// source, the multipliers multiplying and the offsets composing (mimicSource). A mimic is
+// revolute or prismatic, never the free-flyer, and the free-flyer is never a source. The
+// generalised coordinates are the independent joints only: q, v, a and tau have no entry for
+// a mimic joint, tau being the generalised force of the independent coordinates (virtual
+// work: tau = M^T tau_all, M = d q_all / d q, as in Pinocchio's mimic joints).
+// configurationIndex and velocityIndex of a mimic joint give its final source's index.
 #pragma once
 
 #include <Eigen/Dense>
 
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace geardyn_test {
@@ -67,6 +87,25 @@ struct RefJoint {
   // Rotor centre and unit spin axis z_m,i, both in the mount link's frame.
   Eigen::Vector3d rotor_center = Eigen::Vector3d::Zero();
   Eigen::Vector3d rotor_axis = Eigen::Vector3d::UnitZ();
+
+  // 0: an independent joint. Otherwise the source joint s (1..n, s != i):
+  // q_i = mimic_multiplier * q_s + mimic_offset.
+  int mimic = 0;
+  double mimic_multiplier = 1.0;
+  double mimic_offset = 0.0;
+};
+
+// A rotor with a coupling row: theta_r = sum over `coupling` of gamma_rj q_j relative to its
+// mount. Its inertia about its centre is diag(I_t, I_t, I_m) in axes whose z is `axis`
+// (eq 20); its centre lies on the spin axis.
+struct RefRotor {
+  int mount = 0;  // link 0..n carrying it (0 = base)
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in the mount's frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // unit, in the mount's frame
+  double mass = 0.0;
+  double axial = 0.0;       // I_m
+  double transverse = 0.0;  // I_t
+  std::vector<std::pair<int, double>> coupling;  // (joint j in 1..n, gamma_rj)
 };
 
 struct RefRobot {
@@ -76,28 +115,96 @@ struct RefRobot {
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
   // Joint 1 is a free-flyer (see the top of this file).
   bool floating_base = false;
+  // Coupled rotors beside the joints' own (see the top of this file).
+  std::vector<RefRotor> rotors;
 };
 
-// Sizes of q (nq) and of v, a, tau (nv): n and n for a fixed base, n + 6 and n + 5 for
-// a floating one (n = joints.size()).
+// Final source of joint i: q_i = multiplier * q_joint + offset ((i, 1, 0) for an
+// independent joint). Throws std::invalid_argument on a mimic chain that leaves 1..n or
+// does not end (checkRobot in lagrange_oracle.hpp names the faulty joint).
+struct MimicSource {
+  int joint = 0;
+  double multiplier = 1.0;
+  double offset = 0.0;
+};
+
+inline MimicSource mimicSource(const RefRobot& robot, int i) {
+  const int n = static_cast<int>(robot.joints.size());
+  MimicSource source{i, 1.0, 0.0};
+  for (int steps = 0; robot.joints[source.joint - 1].mimic != 0; ++steps) {
+    const RefJoint& joint = robot.joints[source.joint - 1];
+    if (steps == n || joint.mimic < 1 || joint.mimic > n) {
+      throw std::invalid_argument("geardyn_test reference: the mimic chain of joint " + std::to_string(i) +
+                                  " leaves 1..n or does not end");
+    }
+    // q_i = m q_j + c and q_j = m' q_s + c' give q_i = (m m') q_s + (c + m c').
+    source.offset += source.multiplier * joint.mimic_offset;
+    source.multiplier *= joint.mimic_multiplier;
+    source.joint = joint.mimic;
+  }
+  return source;
+}
+
+// Number of mimic joints among joints 1..i-1.
+inline int mimicJointsBefore(const RefRobot& robot, int i) {
+  int count = 0;
+  for (int j = 1; j < i; ++j) count += robot.joints[j - 1].mimic != 0;
+  return count;
+}
+
+// Sizes of q (nq) and of v, a, tau (nv): m and m for a fixed base, m + 6 and m + 5 for
+// a floating one, m = joints.size() less the mimic joints.
 inline int configurationSize(const RefRobot& robot) {
   const int n = static_cast<int>(robot.joints.size());
-  return robot.floating_base ? n + 6 : n;
+  const int m = n - mimicJointsBefore(robot, n + 1);
+  return robot.floating_base ? m + 6 : m;
 }
 inline int velocitySize(const RefRobot& robot) {
   const int n = static_cast<int>(robot.joints.size());
-  return robot.floating_base ? n + 5 : n;
+  const int m = n - mimicJointsBefore(robot, n + 1);
+  return robot.floating_base ? m + 5 : m;
 }
 
 // Index in q, and in v (a, tau, the rows and columns of B and C), of the coordinate of
 // joint i: i - 1 for a fixed base; for a floating one i + 5 and i + 4 (joint i >= 2; the
-// free-flyer joint 1 occupies q[0..7) and v[0..6)).
-inline int configurationIndex(const RefRobot& robot, int i) { return robot.floating_base ? i + 5 : i - 1; }
-inline int velocityIndex(const RefRobot& robot, int i) { return robot.floating_base ? i + 4 : i - 1; }
+// free-flyer joint 1 occupies q[0..7) and v[0..6)); less the mimic joints before i. For a
+// mimic joint, the index of its final source (mimicSource): the coordinate that moves it,
+// at rate multiplier * v[velocityIndex(robot, i)].
+inline int configurationIndex(const RefRobot& robot, int i) {
+  const int s = mimicSource(robot, i).joint;
+  return (robot.floating_base ? s + 5 : s - 1) - mimicJointsBefore(robot, s);
+}
+inline int velocityIndex(const RefRobot& robot, int i) {
+  const int s = mimicSource(robot, i).joint;
+  return (robot.floating_base ? s + 4 : s - 1) - mimicJointsBefore(robot, s);
+}
 
 // The link carrying the rotor of `joint`, with the default (-1) resolved to the parent.
 inline int rotorMountLink(const RefJoint& joint) {
   return joint.rotor_mount < 0 ? joint.parent : joint.rotor_mount;
+}
+
+// Every rotor of the robot with its coupling row: first each joint's own rotor (has_rotor),
+// in joint order, as the one-entry row gamma_ri = k_r,i on rotorMountLink, then
+// robot.rotors.
+inline std::vector<RefRotor> allRotors(const RefRobot& robot) {
+  std::vector<RefRotor> result;
+  const int n = static_cast<int>(robot.joints.size());
+  for (int i = 1; i <= n; ++i) {
+    const RefJoint& joint = robot.joints[i - 1];
+    if (!joint.has_rotor) continue;
+    RefRotor rotor;
+    rotor.mount = rotorMountLink(joint);
+    rotor.center = joint.rotor_center;
+    rotor.axis = joint.rotor_axis;
+    rotor.mass = joint.rotor_mass;
+    rotor.axial = joint.rotor_axial;
+    rotor.transverse = joint.rotor_transverse;
+    rotor.coupling = {{i, joint.gear_ratio}};
+    result.push_back(rotor);
+  }
+  result.insert(result.end(), robot.rotors.begin(), robot.rotors.end());
+  return result;
 }
 
 }  // namespace geardyn_test
