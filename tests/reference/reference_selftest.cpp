@@ -743,24 +743,28 @@ TEST(ReferenceFloating, IntegrateAndLocalCoordinates) {
   });
 }
 
+// B symmetric positive definite (condition below 1e9 on these random robots), and ½ vᵀ B v
+// the kinetic energy, by the oracle's route and from the bodies' velocities, in every mode.
+void expectMassMatrixIsKineticEnergy(const RefRobot& robot, std::mt19937& rng) {
+  const int nv = velocitySize(robot);
+  const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
+  for (RefMode mode : kAllModes) {
+    SCOPED_TRACE(modeName(mode));
+    const Eigen::MatrixXd B = massMatrix(robot, q, mode);
+    ASSERT_EQ(B.rows(), nv);
+    EXPECT_TRUE(B == B.transpose());
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(B);
+    const double smallest = eigen.eigenvalues().minCoeff(), largest = eigen.eigenvalues().maxCoeff();
+    EXPECT_GT(smallest, 0.0);
+    EXPECT_LT(largest / smallest, 1e9) << "badly conditioned random robot";
+    const double quadratic = 0.5 * v.dot(B * v);
+    EXPECT_NEAR(kineticEnergy(robot, q, v, mode), quadratic, 1e-13 * std::max(1.0, quadratic));
+    EXPECT_NEAR(kineticEnergyFromBodyVelocities(robot, q, v, mode), quadratic, 1e-12 * std::max(1.0, quadratic));
+  }
+}
+
 TEST(ReferenceFloating, MassMatrixSymmetricPositiveDefiniteEqualsBodyKineticEnergy) {
-  forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
-    const int nv = velocitySize(robot);
-    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
-    for (RefMode mode : kAllModes) {
-      SCOPED_TRACE(modeName(mode));
-      const Eigen::MatrixXd B = massMatrix(robot, q, mode);
-      ASSERT_EQ(B.rows(), nv);
-      EXPECT_TRUE(B == B.transpose());
-      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(B);
-      const double smallest = eigen.eigenvalues().minCoeff(), largest = eigen.eigenvalues().maxCoeff();
-      EXPECT_GT(smallest, 0.0);
-      EXPECT_LT(largest / smallest, 1e9) << "badly conditioned random floating robot";
-      const double quadratic = 0.5 * v.dot(B * v);
-      EXPECT_NEAR(kineticEnergy(robot, q, v, mode), quadratic, 1e-13 * std::max(1.0, quadratic));
-      EXPECT_NEAR(kineticEnergyFromBodyVelocities(robot, q, v, mode), quadratic, 1e-12 * std::max(1.0, quadratic));
-    }
-  });
+  forFloatingRobots(expectMassMatrixIsKineticEnergy);
 }
 
 // B and g from the free-flyer's geometric Jacobian columns (detail::pointJacobian: the body
@@ -1202,23 +1206,7 @@ double kineticEnergyRate(const RefRobot& robot, const Eigen::VectorXd& q, const 
 }
 
 TEST(ReferenceCoupled, MassMatrixSymmetricPositiveDefiniteEqualsBodyKineticEnergy) {
-  forCoupledRobots([](const RefRobot& robot, std::mt19937& rng) {
-    const int nv = velocitySize(robot);
-    const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
-    for (RefMode mode : kAllModes) {
-      SCOPED_TRACE(modeName(mode));
-      const Eigen::MatrixXd B = massMatrix(robot, q, mode);
-      ASSERT_EQ(B.rows(), nv);
-      EXPECT_TRUE(B == B.transpose());
-      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(B);
-      const double smallest = eigen.eigenvalues().minCoeff(), largest = eigen.eigenvalues().maxCoeff();
-      EXPECT_GT(smallest, 0.0);
-      EXPECT_LT(largest / smallest, 1e9) << "badly conditioned random robot";
-      const double quadratic = 0.5 * v.dot(B * v);
-      EXPECT_NEAR(kineticEnergy(robot, q, v, mode), quadratic, 1e-13 * std::max(1.0, quadratic));
-      EXPECT_NEAR(kineticEnergyFromBodyVelocities(robot, q, v, mode), quadratic, 1e-12 * std::max(1.0, quadratic));
-    }
-  });
+  forCoupledRobots(expectMassMatrixIsKineticEnergy);
 }
 
 // dB/dt by central differences along q (+) t v.
@@ -1342,15 +1330,7 @@ TEST(ReferenceCoupled, OneEntryRotorEqualsJointRotor) {
     for (int i = static_cast<int>(robot.joints.size()); i >= 1; --i) {
       RefJoint& joint = moved.joints[static_cast<std::size_t>(i - 1)];
       if (!joint.has_rotor) continue;
-      RefRotor rotor;
-      rotor.mount = joint.rotor_mount < 0 ? joint.parent : joint.rotor_mount;
-      rotor.center = joint.rotor_center;
-      rotor.axis = joint.rotor_axis;
-      rotor.mass = joint.rotor_mass;
-      rotor.axial = joint.rotor_axial;
-      rotor.transverse = joint.rotor_transverse;
-      rotor.coupling = {{i, joint.gear_ratio}};
-      moved.rotors.push_back(rotor);
+      moved.rotors.push_back(ownRotor(joint, i));
       joint.has_rotor = false;
     }
     const int nv = velocitySize(robot);

@@ -184,6 +184,19 @@ inline int rotorMountLink(const RefJoint& joint) {
   return joint.rotor_mount < 0 ? joint.parent : joint.rotor_mount;
 }
 
+// Joint i's own rotor (joint.has_rotor) as a RefRotor with the one-entry row {i, k_r,i}.
+inline RefRotor ownRotor(const RefJoint& joint, int i) {
+  RefRotor rotor;
+  rotor.mount = rotorMountLink(joint);
+  rotor.center = joint.rotor_center;
+  rotor.axis = joint.rotor_axis;
+  rotor.mass = joint.rotor_mass;
+  rotor.axial = joint.rotor_axial;
+  rotor.transverse = joint.rotor_transverse;
+  rotor.coupling = {{i, joint.gear_ratio}};
+  return rotor;
+}
+
 // Every rotor of the robot with its coupling row: first each joint's own rotor (has_rotor),
 // in joint order, as the one-entry row gamma_ri = k_r,i on rotorMountLink, then
 // robot.rotors.
@@ -191,17 +204,7 @@ inline std::vector<RefRotor> allRotors(const RefRobot& robot) {
   std::vector<RefRotor> result;
   const int n = static_cast<int>(robot.joints.size());
   for (int i = 1; i <= n; ++i) {
-    const RefJoint& joint = robot.joints[i - 1];
-    if (!joint.has_rotor) continue;
-    RefRotor rotor;
-    rotor.mount = rotorMountLink(joint);
-    rotor.center = joint.rotor_center;
-    rotor.axis = joint.rotor_axis;
-    rotor.mass = joint.rotor_mass;
-    rotor.axial = joint.rotor_axial;
-    rotor.transverse = joint.rotor_transverse;
-    rotor.coupling = {{i, joint.gear_ratio}};
-    result.push_back(rotor);
+    if (robot.joints[i - 1].has_rotor) result.push_back(ownRotor(robot.joints[i - 1], i));
   }
   result.insert(result.end(), robot.rotors.begin(), robot.rotors.end());
   return result;
