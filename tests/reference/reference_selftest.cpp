@@ -820,18 +820,22 @@ TEST(ReferenceFloating, MassMatrixPartialsMatchDifferencesInLocalCoordinates) {
   });
 }
 
+// dB/dt at q along v: d/dt B(q (+) t v) at t = 0, by central differences (step 1e-5).
+Eigen::MatrixXd massMatrixRate(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& v, RefMode mode) {
+  const double step = 1e-5;
+  return (massMatrix(robot, integrate(robot, q, step * v), mode) - massMatrix(robot, integrate(robot, q, -step * v), mode)) /
+         (2 * step);
+}
+
 // dB/dt - 2C skew-symmetric with dB/dt = d/dt B(q0 (+) t v) by central differences, for
 // C = C_phi + 1/2 B Lambda; C v = C_phi v; and the other sign, C_phi - 1/2 B Lambda, fails.
 TEST(ReferenceFloating, MassMatrixRateMinusTwiceCoriolisIsSkewSymmetric) {
   forFloatingRobots([](const RefRobot& robot, std::mt19937& rng) {
     const int nv = velocitySize(robot);
     const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
-    const double step = 1e-5;
     for (RefMode mode : kAllModes) {
       SCOPED_TRACE(modeName(mode));
-      const Eigen::MatrixXd rate = (massMatrix(robot, integrate(robot, q, step * v), mode) -
-                                    massMatrix(robot, integrate(robot, q, -step * v), mode)) /
-                                   (2 * step);
+      const Eigen::MatrixXd rate = massMatrixRate(robot, q, v, mode);
       const Eigen::MatrixXd B = massMatrix(robot, q, mode), C = coriolisMatrix(robot, q, v, mode);
       const double scale = std::max(1.0, rate.cwiseAbs().maxCoeff() + 2 * C.cwiseAbs().maxCoeff());
       const Eigen::MatrixXd N = rate - 2 * C;
@@ -1214,12 +1218,9 @@ TEST(ReferenceCoupled, MassMatrixRateMinusTwiceCoriolisIsSkewSymmetric) {
   forCoupledRobots([](const RefRobot& robot, std::mt19937& rng) {
     const int nv = velocitySize(robot);
     const Eigen::VectorXd q = randomConfiguration(rng, robot, 2.0), v = randomVector(rng, nv, 2.0);
-    const double step = 1e-5;
     for (RefMode mode : kAllModes) {
       SCOPED_TRACE(modeName(mode));
-      const Eigen::MatrixXd rate = (massMatrix(robot, integrate(robot, q, step * v), mode) -
-                                    massMatrix(robot, integrate(robot, q, -step * v), mode)) /
-                                   (2 * step);
+      const Eigen::MatrixXd rate = massMatrixRate(robot, q, v, mode);
       const Eigen::MatrixXd C = coriolisMatrix(robot, q, v, mode);
       const double scale = std::max(1.0, rate.cwiseAbs().maxCoeff() + 2 * C.cwiseAbs().maxCoeff());
       const Eigen::MatrixXd N = rate - 2 * C;
