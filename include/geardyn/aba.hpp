@@ -367,7 +367,8 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
   ports.solve(0, w.acceleration[0]);
   const int first_joint = model.hasFloatingBase() ? 2 : 1;
   if (model.hasFloatingBase()) {
-    // The root: τ = I^A a_1 + p^A over the whole robot, a_1 = a' + q̈ (S = 1), a' = g's.
+    // The root, joint 1 (the only free-flyer): τ = I^A a_1 + p^A over the whole robot, and
+    // q̈ = a_1 − a'_1 (S = 1) with a'_1 = ¹X₀ a_0 + c_1.
     const Eigen::LLT<Matrix6<Scalar>> articulated_inertia(w.inertia[1]);
     Vector6<Scalar>& a = w.acceleration[1];
     a = articulated_inertia.solve(Vector6<Scalar>(tau.template head<6>()) - w.bias_force[1]);

@@ -380,8 +380,6 @@ class Loader {
     }
   }
 
-  // Where joint `name` (as urdfdom read it) stands among the document's <joint>s (as
-  // TinyXML2 read them). Names that the two parsers read apart are refused by name.
   // urdfdom (TinyXML 1) may still read a name apart from TinyXML2 after the reprint (bytes
   // that are not valid UTF-8 in a name attribute): the two halves of the loader would then
   // look up names the other does not know. Such a joint or link is refused by name.
@@ -405,14 +403,11 @@ class Loader {
     }
   }
 
-  // Every joint's name is in the document (requireSameNames).
-  int documentOrder(const std::string& name) const { return document_order_.at(name); }
-
   void visit(const ::urdf::Link& link) {
     const LinkPlace parent_place = places_.at(link.name);
     std::vector<std::shared_ptr<::urdf::Joint>> children = link.child_joints;
     std::sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
-      return documentOrder(a->name) < documentOrder(b->name);
+      return document_order_.at(a->name) < document_order_.at(b->name);  // known names: requireSameNames
     });
     for (const auto& joint : children) {
       const Placement<double> placement = parent_place.placement * toPlacement(joint->parent_to_joint_origin_transform);
