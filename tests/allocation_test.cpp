@@ -165,7 +165,7 @@ TEST(Allocation, AbaAllocatesNothing) {
   }
 }
 
-// Every algorithm and the frame kinematics on `c` (aba where it takes the model).
+// Every algorithm and the frame kinematics on `c`.
 void expectEveryAlgorithmAllocatesNothing(const Case& c, const std::string& label) {
   geardyn::Data<double> data(c.model);
   const int nv = c.model.nv();
@@ -173,7 +173,7 @@ void expectEveryAlgorithmAllocatesNothing(const Case& c, const std::string& labe
   const int frame = c.model.jointCount();
   expectNoAllocation([&](geardyn::RotorModel rotor_model) {
     double sum = geardyn::rnea(c.model, data, c.q, c.dq, c.third, rotor_model).sum() +
-                 (c.model.hasMimicJoints() ? 0.0 : geardyn::aba(c.model, data, c.q, c.dq, c.third, rotor_model).sum()) +
+                 geardyn::aba(c.model, data, c.q, c.dq, c.third, rotor_model).sum() +
                  geardyn::massMatrix(c.model, data, c.q, rotor_model).sum() +
                  geardyn::coriolisMatrix(c.model, data, c.q, c.dq, rotor_model).sum() +
                  geardyn::forwardDynamics(c.model, data, c.q, c.dq, c.third, rotor_model).sum() +

@@ -10,6 +10,7 @@
 #include <geardyn/geardyn.hpp>
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 
 namespace mimic_test {
@@ -137,9 +138,10 @@ TEST(Mimic, MassCoriolisAndForwardDynamicsEqualLagrange) {
           << label(index, mode);
       const VectorXd h =
           geardyn_test::coriolisVector(c.robot, c.q, c.dq, mode) + geardyn_test::gravityVector(c.robot, c.q);
-      EXPECT_LT(relativeError(geardyn::forwardDynamics(model, data, c.q, c.dq, c.tau, rotor_model),
-                              VectorXd(B.llt().solve(c.tau - h))),
-                kTolerance)
+      const VectorXd ddq = B.llt().solve(c.tau - h);
+      EXPECT_LT(relativeError(geardyn::forwardDynamics(model, data, c.q, c.dq, c.tau, rotor_model), ddq), kTolerance)
+          << label(index, mode);
+      EXPECT_LT(relativeError(geardyn::aba(model, data, c.q, c.dq, c.tau, rotor_model), ddq), kTolerance)
           << label(index, mode);
     }
   }
@@ -259,17 +261,24 @@ TEST(Mimic, ConfigurationsHaveTheIndependentCoordinates) {
   EXPECT_LT(relativeError(geardyn::difference(model, q, moved), c.dq), 1e-12);
 }
 
-TEST(Mimic, AbaRefusesMimicJoints) {
-  const RandomCase c = randomCase(2, geardyn_test::Third::Torque);
-  const auto model = geardyn_test::toModel(c.robot);
-  ASSERT_TRUE(model.hasMimicJoints());
-  geardyn::Data<double> data(model);
-  try {
-    geardyn::aba(model, data, c.q, c.dq, c.tau);
-    ADD_FAILURE() << "aba accepted mimic joints";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("aba: the model has mimic joints"), std::string::npos) << error.what();
+TEST(Mimic, AbaInvertsRneaWithExternalWrenches) {
+  int models_with_mimic = 0;
+  for (int index = 0; index < kRandomModels; ++index) {
+    const RandomCase c = randomCase(index, geardyn_test::Third::Torque);
+    const auto model = geardyn_test::toModel(c.robot);
+    geardyn::Data<double> data(model);
+    std::mt19937 rng(95000 + index);
+    const geardyn::Wrenches<double> wrenches = Eigen::MatrixXd::NullaryExpr(
+        6, model.jointCount(), [&] { return std::uniform_real_distribution<double>(-5.0, 5.0)(rng); });
+    for (const RefMode mode : kModes) {
+      const auto rotor_model = geardyn_test::toRotorModel(mode);
+      const VectorXd ddq = geardyn::aba(model, data, c.q, c.dq, c.tau, wrenches, rotor_model);
+      EXPECT_LT(relativeError(geardyn::rnea(model, data, c.q, c.dq, ddq, wrenches, rotor_model), c.tau), kTolerance)
+          << label(index, mode);
+    }
+    models_with_mimic += model.hasMimicJoints();
   }
+  EXPECT_GT(models_with_mimic, kRandomModels / 2);
 }
 
 void expectBuildRefused(const std::function<void(geardyn::ModelBuilder<double>&)>& configure, const std::string& message) {

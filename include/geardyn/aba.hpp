@@ -1,7 +1,7 @@
 /// @file
 /// Forward dynamics q̈ = FD(q, q̇, τ) in O(n) by the articulated-body algorithm over
 /// augmented links, with the rotor coupling of the complete model handled exactly
-/// (docs/aba.md derives it; equation numbers (A1)–(A15) below are that document's).
+/// (docs/aba.md derives it; equation numbers (A1)–(A17) below are that document's).
 #pragma once
 
 #include "geardyn/data.hpp"
@@ -33,13 +33,13 @@ Vector6<Scalar> inertiaTimesSubspace(const JointRecord<Scalar>& joint, const Mat
   return I.template middleCols<3>(offset) * joint.axis;
 }
 
-/// The ports of the articulated-body algorithm (docs/aba.md, A12–A15): for each rotor on a
-/// link other than its joint's parent or the base, its joint's q̈ is an extra unknown
-/// carried along the tree path between the joint and the mount, with blocks K (6 × r),
-/// L (r × r) and b (r) for the r ports open at each link, until the two ends meet. Each
-/// step is one call here, a no-op when the model has no port or the rotor model is not
-/// Complete; the three passes of articulatedBodies call them at the places the plain
-/// algorithm would touch the link.
+/// The ports of the articulated-body algorithm (docs/aba.md, A12–A17): for each rotor on a
+/// link other than its joint's parent or the base, for each joint of a coupling row and
+/// for each source of mimic joints, the joint's q̈ is an extra unknown carried along the
+/// tree paths to what it couples to, with blocks K (6 × r), L (r × r) and b (r) for the r
+/// ports open at each link, until the ends meet. Each step is one call here, a no-op when
+/// the model has no port or the rotor model needs none; the three passes of
+/// articulatedBodies call them at the places the plain algorithm would touch the link.
 template <class Scalar> class Ports {
  public:
   Ports(const Model<Scalar>& model, typename Data<Scalar>::AbaWorkspace& workspace, VectorX<Scalar>& ddq,
@@ -49,8 +49,9 @@ template <class Scalar> class Ports {
         w_(workspace),
         ddq_(ddq),
         active_(!workspace.port_joint.empty() &&
-                (rotor_model == RotorModel::Complete ||
-                 (rotor_model == RotorModel::Approximate && !workspace.cross.empty()))) {}
+                (rotor_model == RotorModel::Complete || model.hasMimicJoints() ||
+                 (rotor_model == RotorModel::Approximate && !workspace.cross.empty()))),
+        rotor_terms_(rotor_model != RotorModel::Rigid) {}
 
   bool active() const { return active_; }
 
@@ -64,17 +65,16 @@ template <class Scalar> class Ports {
   /// port j, [0; γ_rj I_m,r z_r] in K.
   void addSpin(int link, const RotorRecord<Scalar>& rotor) {
     if (!active_) return;
-    const auto& entries = model_.couplingEntries();
     for (int e = rotor.entries_begin; e < rotor.entries_end; ++e) {
       const int slot = w_.entry_slot[e];
-      if (slot >= 0) coupling(link).col(slot).template tail<3>() += (entries[e].ratio * rotor.axial_inertia) * rotor.axis;
+      if (slot >= 0) coupling(link).col(slot).template tail<3>() += w_.entry_spin[e] * rotor.axis;
     }
   }
 
   /// The rows' cross terms that meet at link i, I_m γ_j γ_k between the ports of joints j
   /// and k (docs/transmissions.md), before the link's ports close (pass 2).
   void addCrossTerms(int link) {
-    if (!active_) return;
+    if (!active_ || !rotor_terms_) return;
     auto L = inertia(link);
     for (int t = w_.cross_begin[link]; t < w_.cross_begin[link + 1]; ++t) {
       const auto& term = w_.cross[t];
@@ -107,6 +107,29 @@ template <class Scalar> class Ports {
 
   /// Whether joint i's q̈ becomes a port of its parent (A15) instead of being reduced.
   bool opens(int i) const { return active_ && w_.new_slot[i] >= 0; }
+
+  /// Whether joint i is a mimic joint, whose q̈ its source's port carries (A17).
+  bool follows(int i) const { return active_ && w_.mimic_slot[i] >= 0; }
+
+  /// (A17) Mimic joint d, q̈_d = m q̈_s: its motion m S q̈_s enters port s at link d in place
+  /// of an equation of its own, along the extended subspace [m S; e_s]:
+  /// L_hs += m K_hᵀ S and L_sh likewise (L_ss twice), L_ss += m² Sᵀ I^A S,
+  /// b_s += m Sᵀ p^A, K_s += m I^A S.
+  void addMimicMotion(int d, const Scalar& m, const Vector6<Scalar>& S, const Vector6<Scalar>& IA_S,
+                      const Vector6<Scalar>& pA) {
+    const int s = w_.mimic_slot[d];
+    auto K = coupling(d);
+    auto L = inertia(d);
+    for (int h = 0; h < count(d); ++h) {
+      if (!carried(d, h)) continue;
+      const Scalar x = m * S.dot(K.col(h));
+      L(h, s) += x;
+      L(s, h) += x;
+    }
+    L(s, s) += m * m * S.dot(IA_S);
+    bias(d)[s] += m * S.dot(pA);
+    K.col(s) += m * IA_S;
+  }
 
   /// (A10) The ports' part of reducing joint i: K_h −= U D⁻¹ U_h, b_h += U_h D⁻¹ u,
   /// L_hg −= U_h D⁻¹ U_g.
@@ -259,25 +282,19 @@ template <class Scalar> class Ports {
   const std::vector<JointRecord<Scalar>>& joints_;
   typename Data<Scalar>::AbaWorkspace& w_;
   VectorX<Scalar>& ddq_;
-  bool active_;
+  bool active_, rotor_terms_;
 };
 
 }  // namespace articulated
 
+/// The three passes over the tree's coordinates (with mimic joints, Model::tree's: q, q̇, τ
+/// and q̈ have an entry for every joint, a mimic joint's τ is zero, and its q̈ follows its
+/// source's, A17), q̈ into `ddq`.
 template <class Scalar, class Q, class V, class T>
-const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q,
-                                         const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<T>& tau,
-                                         const Wrenches<Scalar>* external, RotorModel rotor_model) {
+void articulatedTree(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q,
+                     const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<T>& tau, const Wrenches<Scalar>* external,
+                     RotorModel rotor_model, VectorX<Scalar>& ddq) {
   const int n = model.jointCount();
-  checkData(model, data, "aba");
-  checkConfiguration(model, q, "aba");
-  checkVector<Scalar>(dq, model.nv(), "aba", "dq");
-  checkVector<Scalar>(tau, model.nv(), "aba", "tau");
-  if (external) checkWrenches(model, *external, "aba");
-  if (model.hasMimicJoints()) {
-    throw std::invalid_argument("aba: the model has mimic joints, which the articulated-body algorithm does not "
-                                "handle yet; use forwardDynamics");
-  }
   const auto& joints = model.jointRecords();
   const auto& rotors = model.rotorRecords();
   typename Data<Scalar>::AbaWorkspace& w = data.aba_workspace;
@@ -289,9 +306,9 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
     }
   }
   const bool complete = rotor_model == RotorModel::Complete;
-  VectorX<Scalar>& ddq = data.ddq;
   // Ports exist for the spin coupling of rotors on a link other than their joint's parent
-  // or the base (A12–A15), and for the coupling rows of several joints.
+  // or the base (A12–A15), for the coupling rows of several joints (A16) and for the
+  // sources of mimic joints (A17).
   articulated::Ports<Scalar> ports(model, w, ddq, rotor_model);
   if (complete) rotorRates(model, dq, data.rotor_rate);
 
@@ -333,8 +350,8 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
   // ---- Pass 2, backward, i = n..1: articulated inertias I^A_i and bias forces p^A_i,
   // with the port blocks of the ports open at link i. Ports meeting at i close (A13);
   // joint i is reduced (A9, A10), together with its rotor's spin and with its own port if
-  // that came up from a mount below (A14), or its q̈ becomes a port (A15). What is left
-  // is carried to λ(i) (A10).
+  // that came up from a mount below (A14), or its q̈ becomes a port (A15), or, for a mimic
+  // joint, its motion enters its source's port (A17). What is left is carried to λ(i) (A10).
   for (int i = n; i >= 1; --i) {
     const JointRecord<Scalar>& joint = joints[i];
     const int parent = joint.parent;
@@ -352,30 +369,35 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
     U = articulated::inertiaTimesSubspace(joint, IA);
     Scalar D = S.dot(U);
     Scalar u = Scalar(tau[joint.idx_v]) - S.dot(pA);
-    ports.addOwnPort(i, S, U, D, u);
-    if (rotor_model != RotorModel::Rigid) D += w.self_inertia[i];  // I_m γ² of the entries that do not ride
-    if (joint.rotor >= 0 && rotor_model != RotorModel::Rigid) {
-      const RotorRecord<Scalar>& rotor = rotors[joint.rotor];
-      D += rotor.reflected_inertia;  // k_i² I_m,i: the spin's own inertia
-      if (complete && rotor.mount == parent) {
-        // The paper's case, stator on λ(i): the spin momentum couples q̈_i to λ(i)'s
-        // angular acceleration, s = [0; z] in frame i, reached without c_i.
-        const Vector3<Scalar> z = data.rotation[i].transpose() * rotor.axis;
-        U.template tail<3>() += rotor.spin_inertia * z;
-        u += rotor.spin_inertia * z.dot(c.template tail<3>());
+    if (ports.follows(i)) {
+      // (A17) A mimic joint has no equation of its own: its motion enters its source's port.
+      ports.addMimicMotion(i, model.mimic(i)->multiplier, S, U, pA);
+    } else {
+      ports.addOwnPort(i, S, U, D, u);
+      if (rotor_model != RotorModel::Rigid) D += w.self_inertia[i];  // I_m γ² of the entries that do not ride
+      if (joint.rotor >= 0 && rotor_model != RotorModel::Rigid) {
+        const RotorRecord<Scalar>& rotor = rotors[joint.rotor];
+        D += rotor.reflected_inertia;  // k_i² I_m,i: the spin's own inertia
+        if (complete && rotor.mount == parent) {
+          // The paper's case, stator on λ(i): the spin momentum couples q̈_i to λ(i)'s
+          // angular acceleration, s = [0; z] in frame i, reached without c_i.
+          const Vector3<Scalar> z = data.rotation[i].transpose() * rotor.axis;
+          U.template tail<3>() += rotor.spin_inertia * z;
+          u += rotor.spin_inertia * z.dot(c.template tail<3>());
+        }
+        // A stator on the base adds nothing more: the base never turns.
       }
-      // A stator on the base adds nothing more: the base never turns.
-    }
-    const Scalar D_inverse = Scalar(1) / D;
-    w.D_inverse[i] = D_inverse;
-    w.u[i] = u;
-    ports.setJointRows(i, S);
-    if (!ports.opens(i)) {
-      // (A10) Reduce: I^a = I^A − U D⁻¹ Uᵀ, p^a = p^A + U D⁻¹ u, and likewise the ports.
-      const Vector6<Scalar> U_over_D = U * D_inverse;
-      IA -= U_over_D * U.transpose();
-      pA += U_over_D * u;
-      ports.reduce(i, U_over_D, u, D_inverse);
+      const Scalar D_inverse = Scalar(1) / D;
+      w.D_inverse[i] = D_inverse;
+      w.u[i] = u;
+      ports.setJointRows(i, S);
+      if (!ports.opens(i)) {
+        // (A10) Reduce: I^a = I^A − U D⁻¹ Uᵀ, p^a = p^A + U D⁻¹ u, and likewise the ports.
+        const Vector6<Scalar> U_over_D = U * D_inverse;
+        IA -= U_over_D * U.transpose();
+        pA += U_over_D * u;
+        ports.reduce(i, U_over_D, u, D_inverse);
+      }
     }
     // a_i = ⁱX_λ a_λ + c_i (+ S q̈_i): fold c_i into the bias terms.
     pA += IA * c;
@@ -413,8 +435,12 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
     Vector6<Scalar>& a = w.acceleration[i];
     a = spatial::motionToChild(data.rotation[i], data.translation[i], w.acceleration[joint.parent]) +
         w.bias_acceleration[i];
-    // A joint that opened a port was solved where the port closed, above.
-    if (!ports.opens(i)) {
+    // A joint that opened a port was solved where the port closed, above; a mimic joint
+    // follows its source, solved above (A17).
+    if (ports.follows(i)) {
+      const Mimic<Scalar>& mimic = *model.mimic(i);
+      ddq[joint.idx_v] = mimic.multiplier * ddq[joints[mimic.source].idx_v];
+    } else if (!ports.opens(i)) {
       ddq[joint.idx_v] = (w.u[i] - w.U[i].dot(a) - ports.jointRowsTimesAccelerations(i)) * w.D_inverse[i];
     }
     // a_i += S_i q̈_i: along the axis, angular for a revolute joint, linear for a prismatic.
@@ -422,7 +448,24 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
     along_axis += ddq[joint.idx_v] * joint.axis;
     ports.solve(i, a);
   }
-  return ddq;
+}
+
+template <class Scalar, class Q, class V, class T>
+const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q,
+                                         const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<T>& tau,
+                                         const Wrenches<Scalar>* external, RotorModel rotor_model) {
+  checkData(model, data, "aba");
+  checkConfiguration(model, q, "aba");
+  checkVector<Scalar>(dq, model.nv(), "aba", "dq");
+  checkVector<Scalar>(tau, model.nv(), "aba", "tau");
+  if (external) checkWrenches(model, *external, "aba");
+  if (!model.hasMimicJoints()) {
+    articulatedTree(model, data, q, dq, tau, external, rotor_model, data.ddq);
+    return data.ddq;
+  }
+  articulatedTree(model, data, treeConfiguration(model, data, q), treeVelocity(model, dq, data.tree_v),
+                  spreadForces(model, tau, data.tree[0].tau), external, rotor_model, data.tree_a);
+  return independentPart(model, data.tree_a, data.ddq);
 }
 
 }  // namespace detail
@@ -439,7 +482,9 @@ const VectorX<Scalar>& articulatedBodies(const Model<Scalar>& model, Data<Scalar
 /// the default) or on the base costs nothing beyond the plain ABA. A rotor on another
 /// link M opens a "port", its q̈, carried along the tree path from the joint to M and
 /// eliminated where the two meet (A12–A15): the cost is O(n) plus, per link, the square
-/// of the number of ports crossing it.
+/// of the number of ports crossing it. The joints of a coupling row are ports eliminated
+/// together where they meet (A16); a mimic joint's source is a port that its mimic joints'
+/// motion enters (A17), τ and q̈ being those of the independent joints.
 ///
 /// No heap allocation for float and double: the workspace is data.aba_workspace (laid out
 /// for the model's rotor mounts by Data's constructor); data.rotation and data.translation

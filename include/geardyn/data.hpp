@@ -207,20 +207,45 @@ template <class Scalar> struct Data {
         }
         return a;
       };
+      // Each coupling entry on the independent joint it moves: an entry on a mimic joint d
+      // (q_d = m q_s + c) is γ m on its source s (docs/aba.md, A17).
+      std::vector<int> entry_joint(entries.size());
+      std::vector<Scalar> entry_ratio(entries.size());
+      for (std::size_t e = 0; e < entries.size(); ++e) {
+        const auto& mimic = model.mimic(entries[e].joint);
+        entry_joint[e] = mimic ? mimic->source : entries[e].joint;
+        entry_ratio[e] = mimic ? entries[e].ratio * mimic->multiplier : entries[e].ratio;
+      }
       // What each joint's q̈ couples to beyond its own reduction (docs/aba.md §4, and
-      // docs/transmissions.md): the mounts of its spins that do not ride on it (A12) and
-      // the other joints of its rotors' rows (their I_m γ γ). Self terms I_m γ² go to D.
-      std::vector<std::vector<int>> reach(n + 1);
+      // docs/transmissions.md): the mounts of its spins that do not ride on it (A12), the
+      // other joints of its rotors' rows (their I_m γ γ) and the parents of its mimic
+      // joints (A17). Self terms I_m γ² go to D; the ports of mimic joints also pass
+      // through the mimic joints' own links (`passes`).
+      std::vector<std::vector<int>> reach(n + 1), passes(n + 1);
       entry_slot.assign(entries.size(), -1);
+      entry_spin = VectorX<Scalar>::Zero(static_cast<Eigen::Index>(entries.size()));
+      // A riding first entry (the paper's one-entry code, on a joint that is no mimic joint)
+      // is reduced with its joint (A9) and needs no port when its mount is the joint's parent.
+      const auto rides = [&](const auto& rotor, int e) {
+        return rotor.rides && e == rotor.entries_begin && !model.mimic(entries[e].joint);
+      };
       for (const auto& rotor : rotors) {
         for (int e = rotor.entries_begin; e < rotor.entries_end; ++e) {
-          const int j = entries[e].joint;
-          const bool riding = rotor.rides && e == rotor.entries_begin;
-          if (!riding) self_inertia[j] += rotor.axial_inertia * entries[e].ratio * entries[e].ratio;
+          const int j = entry_joint[e];
+          const bool riding = rides(rotor, e);
+          entry_spin[e] = entry_ratio[e] * rotor.axial_inertia;
+          if (!riding) self_inertia[j] += entry_spin[e] * entry_ratio[e];
           if (rotor.mount != 0 && !(riding && rotor.mount == parents[j])) reach[j].push_back(rotor.mount);
           for (int f = rotor.entries_begin; f < rotor.entries_end; ++f) {
-            if (f != e) reach[j].push_back(entries[f].joint);
+            if (entry_joint[f] != j) reach[j].push_back(entry_joint[f]);
+            else if (f > e) self_inertia[j] += Scalar(2) * entry_spin[e] * entry_ratio[f];
           }
+        }
+      }
+      for (int d = 1; d <= n; ++d) {
+        if (const auto& mimic = model.mimic(d)) {
+          reach[mimic->source].push_back(parents[d]);
+          passes[mimic->source].push_back(d);
         }
       }
       joint_port.assign(n + 1, -1);
@@ -240,6 +265,7 @@ template <class Scalar> struct Data {
         port_meet.push_back(top);
         joint_port[j] = port;
         for (int link : reach[j]) addToPath(link, top, port);
+        for (int link : passes[j]) addToPath(link, top, port);
         if (top != j) addToPath(parents[j], top, port);
       }
       const auto slotOf = [&](int link, int port) {
@@ -268,21 +294,26 @@ template <class Scalar> struct Data {
         own_slot[i] = slotOf(i, port);
         if (port_meet[port] != i) new_slot[i] = slotOf(parents[i], port);
       }
-      // Each coupling entry's slot at its rotor's mount (A12), and the rows' cross terms
-      // I_m γ_j γ_k, at the lowest link that holds both joints' ports.
+      // Each coupling entry's slot at its rotor's mount (A12), the rows' cross terms
+      // I_m γ_j γ_k, at the lowest link that holds both joints' ports, and each mimic
+      // joint's slot of its source's port (A17).
       for (const auto& rotor : rotors) {
         for (int e = rotor.entries_begin; e < rotor.entries_end; ++e) {
-          const int j = entries[e].joint;
-          const bool riding = rotor.rides && e == rotor.entries_begin;
-          if (rotor.mount != 0 && !(riding && rotor.mount == parents[j])) {
+          const int j = entry_joint[e];
+          if (rotor.mount != 0 && !(rides(rotor, e) && rotor.mount == parents[j])) {
             entry_slot[e] = slotOf(rotor.mount, joint_port[j]);
           }
           for (int f = e + 1; f < rotor.entries_end; ++f) {
-            const int k = entries[f].joint, link = meet(j, k);
-            cross.push_back({link, slotOf(link, joint_port[j]), slotOf(link, joint_port[k]),
-                             rotor.axial_inertia * entries[e].ratio * entries[f].ratio});
+            const int k = entry_joint[f];
+            if (k == j) continue;
+            const int link = meet(j, k);
+            cross.push_back({link, slotOf(link, joint_port[j]), slotOf(link, joint_port[k]), entry_spin[e] * entry_ratio[f]});
           }
         }
+      }
+      mimic_slot.assign(n + 1, -1);
+      for (int d = 1; d <= n; ++d) {
+        if (const auto& mimic = model.mimic(d)) mimic_slot[d] = slotOf(d, joint_port[mimic->source]);
       }
       std::sort(cross.begin(), cross.end(), [](const Cross& a, const Cross& b) { return a.link < b.link; });
       cross_begin.assign(n + 2, 0);
@@ -317,8 +348,13 @@ template <class Scalar> struct Data {
     /// opens it (its meet lies above i).
     std::vector<int> own_slot, new_slot;
     /// Each coupling entry's slot at its rotor's mount, where its spin couples to the
-    /// mount's rotation (A12), or -1 (it rides on its joint, or the mount is the base).
+    /// mount's rotation (A12), or -1 (it rides on its joint, or the mount is the base);
+    /// and its γ I_m on the independent joint it moves (γ m I_m on a mimic joint's source).
     std::vector<int> entry_slot;
+    VectorX<Scalar> entry_spin;
+    /// Mimic joint d: the slot of its source's port at link d, where d's motion m S_d q̈_s
+    /// enters that port (A17); -1 for the other joints.
+    std::vector<int> mimic_slot;
     /// I_m γ_j γ_k between two joints of a row, added to L at `link` (slots a, b there).
     struct Cross {
       int link, a, b;

@@ -230,6 +230,31 @@ const VectorX<Scalar>& reduceForces(const Model<Scalar>& model, const VectorX<Sc
   return tau;
 }
 
+/// With mimic joints: τ_tree with each independent joint's τ at its entries and zero at the
+/// mimic joints' (Pᵀ τ_tree = τ; aba).
+template <class Scalar, class T>
+const VectorX<Scalar>& spreadForces(const Model<Scalar>& model, const Eigen::MatrixBase<T>& tau, VectorX<Scalar>& tree_tau) {
+  tree_tau.setZero();
+  for (int i = 1; i <= model.jointCount(); ++i) {
+    if (model.mimic(i)) continue;
+    const JointCoordinates& own = model.coordinates(i);
+    tree_tau.segment(model.jointRecords()[i].idx_v, own.nv) = tau.segment(own.idx_v, own.nv);
+  }
+  return tree_tau;
+}
+
+/// With mimic joints: the independent joints' entries of a vector of the tree's velocities
+/// (q̈ of aba).
+template <class Scalar>
+const VectorX<Scalar>& independentPart(const Model<Scalar>& model, const VectorX<Scalar>& tree_v, VectorX<Scalar>& v) {
+  for (int i = 1; i <= model.jointCount(); ++i) {
+    if (model.mimic(i)) continue;
+    const JointCoordinates& own = model.coordinates(i);
+    v.segment(own.idx_v, own.nv) = tree_v.segment(model.jointRecords()[i].idx_v, own.nv);
+  }
+  return v;
+}
+
 /// With mimic joints, a matrix of the tree's velocities on the independent ones: its rows
 /// by Pᵀ (`rows`) and its columns by P (`columns`): B = Pᵀ B_tree P, J = J_tree P,
 /// Y = Pᵀ Y_tree.
