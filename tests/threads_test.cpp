@@ -1,6 +1,7 @@
 // One Model shared read-only by several threads, each with its own Data: rnea, B, C, aba,
 // the regressor and the centroidal momentum computed concurrently equal a single-threaded
-// run bit for bit, with a fixed and with a floating base.
+// run bit for bit, with a fixed and with a floating base, and with coupling rows and mimic
+// joints.
 // The ThreadSanitizer build of this file (`./run tsan`) checks that nothing races.
 #include "reference/random_robot.hpp"
 #include "support/from_reference.hpp"
@@ -145,6 +146,21 @@ TEST(Threads, FloatingTreeWithRotorsInTheTrunkSharedByFourThreads) {
   options.foreign_mount_probability = 0.3;
   const geardyn::Model<double> model = geardyn_test::toModel(geardyn_test::randomRobot(rng, options));
   ASSERT_TRUE(model.hasFloatingBase());
+  expectSameAsSingleThreaded(model);
+}
+
+TEST(Threads, FloatingTreeWithCoupledRotorsAndMimicJointsSharedByFourThreads) {
+  std::mt19937 rng(709);
+  geardyn_test::RandomRobotOptions options;
+  options.floating_base = true;
+  options.dof = 10;
+  options.tree = true;
+  options.foreign_mount_probability = 0.3;
+  options.coupled_rotor_probability = 0.4;
+  options.mimic_probability = 0.3;
+  const geardyn::Model<double> model = geardyn_test::toModel(geardyn_test::randomRobot(rng, options));
+  ASSERT_TRUE(model.hasMimicJoints());
+  ASSERT_GT(model.rotors().size(), model.nv() / 2);
   expectSameAsSingleThreaded(model);
 }
 
