@@ -221,32 +221,95 @@ TEST(Regressor, SizesAreChecked) {
 
 // Y_b K π = Y π on states the reduction never saw, K(:, independent) = 1, and the count is
 // the rank of Y over generic states.
+// Y_b K = Y on random states (to 1e-8: a 1-DoF model with five links has base columns
+// whose scaled singular values reach 1e-7), K(:, independent) = 1, and as many base
+// parameters as the rank of Y stacked over further states (40, or twice as many rows as π
+// has entries), in the complete and the usual model.
+void expectBaseParametersReproduceTheRegressor(const geardyn::Model<double>& model, unsigned seed,
+                                               const std::string& label) {
+  for (RotorModel mode : {RotorModel::Complete, RotorModel::Approximate}) {
+    geardyn::BaseParameterOptions options;
+    options.rotor_model = mode;
+    const auto base = geardyn::baseParameters(model, options);
+    ASSERT_EQ(base.K.rows(), base.count());
+    ASSERT_EQ(base.K.cols(), model.parameterCount());
+    ASSERT_EQ(static_cast<int>(base.combinations.size()), base.count());
+    EXPECT_EQ(MatrixXd(base.K(Eigen::all, base.independent)), MatrixXd::Identity(base.count(), base.count()));
+    geardyn::Data<double> data(model);
+    std::mt19937 rng(seed);
+    const int n = model.nv(), states = std::max(40, 2 * model.parameterCount() / n + 1);
+    MatrixXd stacked(n * states, model.parameterCount());
+    for (int s = 0; s < states; ++s) {
+      const VectorXd q = geardyn_test::randomVector(rng, n, 3.0), dq = geardyn_test::randomVector(rng, n, 2.0),
+                     ddq = geardyn_test::randomVector(rng, n, 2.0);
+      const MatrixXd& Y = geardyn::regressor(model, data, q, dq, ddq, mode);
+      stacked.middleRows(s * n, n) = Y;
+      EXPECT_LT(relativeError(MatrixXd(Y(Eigen::all, base.independent) * base.K), Y), 1e-8) << label;
+    }
+    // The rank of the columns scaled to unit norm (their scales span many decades: k² I_m
+    // beside a light link's first moment), those of rounding size set to zero.
+    const double largest = stacked.colwise().norm().maxCoeff();
+    for (Eigen::Index c = 0; c < stacked.cols(); ++c) {
+      const double norm = stacked.col(c).norm();
+      stacked.col(c) = norm > 1e-13 * largest ? VectorXd(stacked.col(c) / norm) : VectorXd::Zero(stacked.rows());
+    }
+    Eigen::JacobiSVD<MatrixXd> svd(stacked);
+    svd.setThreshold(1e-10);
+    EXPECT_EQ(svd.rank(), base.count()) << label << " mode " << int(mode);
+  }
+}
+
 TEST(BaseParameters, ReproduceTheRegressorAndCountTheRank) {
   for (int index = 0; index < geardyn_test::randomModels(60); ++index) {
-    const RandomCase c = randomCase(index);
-    const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
-    for (RotorModel mode : {RotorModel::Complete, RotorModel::Approximate}) {
-      geardyn::BaseParameterOptions options;
-      options.rotor_model = mode;
-      const auto base = geardyn::baseParameters(model, options);
-      ASSERT_EQ(base.K.rows(), base.count());
-      ASSERT_EQ(static_cast<int>(base.combinations.size()), base.count());
-      EXPECT_EQ(MatrixXd(base.K(Eigen::all, base.independent)), MatrixXd::Identity(base.count(), base.count()));
-      geardyn::Data<double> data(model);
-      std::mt19937 rng(100 + index);
-      const int n = model.nv(), states = 40;
-      MatrixXd stacked(n * states, kP * n);
-      for (int s = 0; s < states; ++s) {
-        const VectorXd q = geardyn_test::randomVector(rng, n, 3.0), dq = geardyn_test::randomVector(rng, n, 2.0),
-                       ddq = geardyn_test::randomVector(rng, n, 2.0);
-        const MatrixXd& Y = geardyn::regressor(model, data, q, dq, ddq, mode);
-        stacked.middleRows(s * n, n) = Y;
-        EXPECT_LT(relativeError(MatrixXd(Y(Eigen::all, base.independent) * base.K), Y), 1e-9) << "model " << index;
-      }
-      Eigen::JacobiSVD<MatrixXd> svd(stacked);
-      svd.setThreshold(1e-10);
-      EXPECT_EQ(svd.rank(), base.count()) << "model " << index << " mode " << int(mode);
-    }
+    expectBaseParametersReproduceTheRegressor(geardyn_test::toModel(randomCase(index).robot), 100 + index,
+                                              "model " + std::to_string(index));
+  }
+}
+
+// Coupling rows (one Im column per further rotor) and mimic joints (fixed bases: q has nv
+// entries), every other model each.
+TEST(BaseParameters, ReproduceTheRegressorWithCouplingRowsAndMimicJoints) {
+  int further_rotors = 0, mimic_models = 0;
+  for (int index = 0; index < geardyn_test::randomModels(60); ++index) {
+    geardyn_test::CaseOptions options;
+    options.seed = 7500 + index;
+    options.robot.dof = 2 + index % 10;
+    options.robot.tree = index % 4 >= 2;
+    options.robot.foreign_mount_probability = 0.3;
+    options.robot.coupled_rotor_probability = 0.5;
+    options.robot.mimic_probability = index % 2 == 1 ? 0.4 : 0.0;
+    const geardyn::Model<double> model = geardyn_test::toModel(geardyn_test::randomCase(options).robot);
+    further_rotors += model.parameterCount() - kP * model.jointCount();
+    mimic_models += model.hasMimicJoints();
+    expectBaseParametersReproduceTheRegressor(model, 200 + index, "model " + std::to_string(index));
+  }
+  EXPECT_GT(further_rotors, geardyn_test::randomModels(60));
+  EXPECT_GT(mimic_models, geardyn_test::randomModels(60) / 4);
+}
+
+// Eight links that all follow one coordinate: one row per state, more base parameters than
+// the 40 states asked for; baseParameters stacks enough states to find them all (with 40
+// it found 40, and Y_b K missed Y by up to 30 %). Their columns are close to dependent (the
+// links' angles are m q + c with different m), so Y_b K = Y holds to 1e-6 here and the
+// numerical rank depends on its threshold (48 to 50 of them).
+TEST(BaseParameters, OneCoordinateDrivingEightLinksGetsEnoughStates) {
+  geardyn_test::CaseOptions options;
+  options.seed = 7600;
+  options.robot.dof = 8;
+  options.robot.mimic_probability = 1.0;
+  const geardyn::Model<double> model = geardyn_test::toModel(geardyn_test::randomCase(options).robot);
+  ASSERT_EQ(model.nv(), 1);
+  geardyn::BaseParameterOptions asked;
+  asked.samples = 40;
+  const auto base = geardyn::baseParameters(model, asked);
+  EXPECT_GT(base.count(), 40);
+  geardyn::Data<double> data(model);
+  std::mt19937 rng(7601);
+  for (int s = 0; s < 20; ++s) {
+    const VectorXd q = geardyn_test::randomVector(rng, 1, 3.0), dq = geardyn_test::randomVector(rng, 1, 2.0),
+                   ddq = geardyn_test::randomVector(rng, 1, 2.0);
+    const MatrixXd& Y = geardyn::regressor(model, data, q, dq, ddq);
+    EXPECT_LT(relativeError(MatrixXd(Y(Eigen::all, base.independent) * base.K), Y), 1e-6) << "state " << s;
   }
 }
 

@@ -240,7 +240,9 @@ struct BaseParameterOptions {
   /// Model::parameterCount() flags, one per entry of π: false for a parameter known to be zero (left out of
   /// every combination). Empty: all free.
   std::vector<bool> free;
-  /// Random states (q, q̇, q̈) stacked; each gives n rows.
+  /// Random states (q, q̇, q̈) stacked; each gives nv rows. At least this many, and at
+  /// least enough for twice as many rows as π has entries (a model with few coordinates and
+  /// many links, mimic joints or rotors needs more states than rows per state).
   int samples = 40;
   /// Relative rank tolerance, on columns scaled to unit norm; ≤ 0: √ε of the scalar type.
   double tolerance = 0;
@@ -322,11 +324,12 @@ BaseParameters<Scalar> baseParameters(const Model<Scalar>& model, const BasePara
   const Scalar epsilon = Eigen::NumTraits<Scalar>::epsilon();
   const Scalar tolerance = options.tolerance > 0 ? Scalar(options.tolerance) : Scalar(sqrt(epsilon));
 
+  const int samples = std::max(options.samples, (2 * p + n - 1) / n);
   Data<Scalar> data(model);
-  MatrixX<Scalar> W(n * options.samples, p);
+  MatrixX<Scalar> W(n * samples, p);
   std::mt19937 rng(options.seed);
   VectorX<Scalar> q(model.nq()), dq(n), ddq(n);
-  for (int s = 0; s < options.samples; ++s) {
+  for (int s = 0; s < samples; ++s) {
     detail::randomState(model, rng, q, dq, ddq);
     W.middleRows(s * n, n) = regressor(model, data, q, dq, ddq, options.rotor_model);
   }
