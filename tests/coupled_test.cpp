@@ -10,6 +10,7 @@
 #include <geardyn/geardyn.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 namespace coupled_test {
@@ -326,6 +327,48 @@ TEST(Coupled, MotorTorquesOfADifferentialAreWorkedByHand) {
   EXPECT_NEAR(motor[1], (3.0 + 1.0) / (2 * k), 1e-15);
   const MatrixXd gamma = geardyn::couplingMatrix(model);
   EXPECT_EQ(gamma, (MatrixXd(2, 2) << k, k, k, -k).finished());
+}
+
+TEST(Coupled, ADifferentialsRotorsHaveTheirColumnsAndReadableBaseParameters) {
+  // Both rotors on the base (it does not turn): their kinetic energy is
+  // ½ I_a k² (q̇1 + q̇2)² + ½ I_b k² (q̇1 − q̇2)², so Y's columns for I_a and I_b are
+  // k² (q̈1 + q̈2) [1; 1] and k² (q̈1 − q̈2) [1; −1], in the complete and the usual model.
+  const double k = 9.7;
+  geardyn::ModelBuilder<double> builder = wrist();
+  builder.addRotor(rowRotor({{1, k}, {2, k}}));
+  builder.addRotor(rowRotor({{1, k}, {2, -k}}));
+  const auto model = builder.build();
+  ASSERT_EQ(model.parameterCount(), 2 * geardyn::kParametersPerJoint + 2);
+  const int a = 2 * geardyn::kParametersPerJoint, b = a + 1;
+  EXPECT_EQ(geardyn::parameterNames(model)[a], "Im_rotor1");
+  EXPECT_EQ(geardyn::parameterNames(model)[b], "Im_rotor2");
+  geardyn::Data<double> data(model);
+  const Eigen::Vector2d q(0.3, -1.1), dq(1.7, 0.4), ddq(-0.6, 2.3);
+  for (const RotorModel mode : {RotorModel::Complete, RotorModel::Approximate}) {
+    const MatrixXd& Y = geardyn::regressor(model, data, q, dq, ddq, mode);
+    EXPECT_LT(relativeError(VectorXd(Y.col(a)), VectorXd(k * k * (ddq[0] + ddq[1]) * Eigen::Vector2d(1, 1))), 1e-14);
+    EXPECT_LT(relativeError(VectorXd(Y.col(b)), VectorXd(k * k * (ddq[0] - ddq[1]) * Eigen::Vector2d(1, -1))), 1e-14);
+    // Izz1's column is [q̈1; 0] and Iyy2's [0; q̈2] (link 2 turns about its y, which stays
+    // normal to z_1), so I_b's column is 2k² (Izz1's + Iyy2's) − I_a's: I_a is a base
+    // parameter of its own and I_b folds into three, readably.
+    geardyn::BaseParameterOptions options;
+    options.rotor_model = mode;
+    const auto base = geardyn::baseParameters(model, options);
+    const auto row = [&](int parameter) {
+      const auto found = std::find(base.independent.begin(), base.independent.end(), parameter);
+      return found == base.independent.end() ? -1 : static_cast<int>(found - base.independent.begin());
+    };
+    const int izz1 = row(geardyn::parameterIndex(1, geardyn::Parameter::InertiaZZ));
+    const int iyy2 = row(geardyn::parameterIndex(2, geardyn::Parameter::InertiaYY));
+    ASSERT_GE(izz1, 0);
+    ASSERT_GE(iyy2, 0);
+    ASSERT_GE(row(a), 0);
+    EXPECT_EQ(row(b), -1);
+    EXPECT_NEAR(base.K(izz1, b), 2 * k * k, 1e-9);
+    EXPECT_NEAR(base.K(iyy2, b), 2 * k * k, 1e-9);
+    EXPECT_NEAR(base.K(row(a), b), -1.0, 1e-12);
+    EXPECT_EQ(base.combinations[row(a)], "Im_rotor1 - Im_rotor2");
+  }
 }
 
 TEST(Coupled, MotorTorquesOfRedundantMotorsAreTheLeastNorm) {
