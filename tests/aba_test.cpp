@@ -117,12 +117,9 @@ TEST(Aba, EqualsLagrangeForwardDynamics) {
     const RandomCase c = randomCase(index, 0.0);
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
-    const VectorXd zero = VectorXd::Zero(model.nv());
     VectorXd by_mode[3];
     for (const RefMode mode : kModes) {
-      const MatrixXd B = geardyn_test::massMatrix(c.robot, c.q, mode);
-      const VectorXd h = geardyn_test::inverseDynamics(c.robot, c.q, c.dq, zero, mode);
-      const VectorXd expected = B.llt().solve(c.tau - h);
+      const VectorXd expected = geardyn_test::forwardDynamics(c.robot, c.q, c.dq, c.tau, mode);
       const VectorXd ddq = geardyn::aba(model, data, c.q, c.dq, c.tau, geardyn_test::toRotorModel(mode));
       worst = std::max(worst, relativeError(ddq, expected));
       EXPECT_LT(relativeError(ddq, expected), kTolerance)
@@ -207,15 +204,12 @@ TEST(Aba, RotorsOnAnyLink) {
     }
     const geardyn::Model<double> model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
-    const VectorXd zero = VectorXd::Zero(model.nv());
     for (const RefMode mode : kModes) {
       const RotorModel rotor_model = geardyn_test::toRotorModel(mode);
       const VectorXd ddq = geardyn::aba(model, data, c.q, c.dq, c.tau, rotor_model);
       EXPECT_LT(relativeError(geardyn::rnea(model, data, c.q, c.dq, ddq, rotor_model), c.tau), kTolerance)
           << "model " << index << " mode " << int(mode);
-      const MatrixXd B = geardyn_test::massMatrix(c.robot, c.q, mode);
-      const VectorXd h = geardyn_test::inverseDynamics(c.robot, c.q, c.dq, zero, mode);
-      const VectorXd expected = B.llt().solve(c.tau - h);
+      const VectorXd expected = geardyn_test::forwardDynamics(c.robot, c.q, c.dq, c.tau, mode);
       worst = std::max(worst, relativeError(ddq, expected));
       EXPECT_LT(relativeError(ddq, expected), kTolerance)
           << "model " << index << " (n = " << model.nv() << ", mode " << int(mode) << ")\n aba:      "
@@ -259,9 +253,9 @@ TEST(Aba, PumaLikeWristMotorsOnTheForearm) {
     for (int state = 0; state < 3; ++state) {
       const VectorXd q = geardyn_test::randomVector(rng, 6, 3.0), dq = geardyn_test::randomVector(rng, 6, 2.0);
       const VectorXd tau = geardyn_test::randomVector(rng, 6, 20.0);
-      const MatrixXd B = geardyn_test::massMatrix(robot, q, RefMode::Complete);
-      const VectorXd h = geardyn_test::inverseDynamics(robot, q, dq, VectorXd::Zero(6), RefMode::Complete);
-      EXPECT_LT(relativeError(geardyn::aba(model, data, q, dq, tau), B.llt().solve(tau - h)), kTolerance)
+      EXPECT_LT(relativeError(geardyn::aba(model, data, q, dq, tau),
+                              geardyn_test::forwardDynamics(robot, q, dq, tau, RefMode::Complete)),
+                kTolerance)
           << "model " << index;
     }
   }

@@ -109,18 +109,21 @@ TEST(Coupled, MassAndCoriolisMatricesEqualLagrange) {
   }
 }
 
-TEST(Coupled, ForwardDynamicsEqualsLagrange) {
+TEST(Coupled, ForwardDynamicsAndAbaEqualLagrange) {
   for (int index = 0; index < kRandomModels; ++index) {
     const RandomCase c = randomCase(index, geardyn_test::Third::Torque);
     const auto model = geardyn_test::toModel(c.robot);
     geardyn::Data<double> data(model);
     for (const RefMode mode : kModes) {
       const auto rotor_model = geardyn_test::toRotorModel(mode);
-      const VectorXd h =
-          geardyn_test::coriolisVector(c.robot, c.q, c.dq, mode) + geardyn_test::gravityVector(c.robot, c.q);
-      const VectorXd expected = geardyn_test::massMatrix(c.robot, c.q, mode).llt().solve(c.tau - h);
+      const VectorXd expected = geardyn_test::forwardDynamics(c.robot, c.q, c.dq, c.tau, mode);
       EXPECT_LT(relativeError(geardyn::forwardDynamics(model, data, c.q, c.dq, c.tau, rotor_model), expected),
                 kTolerance)
+          << label(index, mode);
+      // aba solves the coupled joints together (docs/aba.md A16).
+      const VectorXd by_aba = geardyn::aba(model, data, c.q, c.dq, c.tau, rotor_model);
+      EXPECT_LT(relativeError(by_aba, expected), kTolerance) << label(index, mode);
+      EXPECT_LT(relativeError(geardyn::rnea(model, data, c.q, c.dq, by_aba, rotor_model), c.tau), kTolerance)
           << label(index, mode);
     }
   }
@@ -271,24 +274,6 @@ TEST(Coupled, FurtherRotorsAreNamedAndFollowTheJointsBlocks) {
     EXPECT_EQ(model.rotors()[r].name, "rotor" + std::to_string(r + 1)) << "the default name";
   }
   EXPECT_EQ(further, model.parameterCount());
-}
-
-TEST(Coupled, AbaSolvesTheCoupledJointsTogether) {
-  for (int index = 0; index < kRandomModels; ++index) {
-    const RandomCase c = randomCase(index, geardyn_test::Third::Torque);
-    const auto model = geardyn_test::toModel(c.robot);
-    geardyn::Data<double> data(model);
-    for (const RefMode mode : kModes) {
-      const auto rotor_model = geardyn_test::toRotorModel(mode);
-      const VectorXd h =
-          geardyn_test::coriolisVector(c.robot, c.q, c.dq, mode) + geardyn_test::gravityVector(c.robot, c.q);
-      const VectorXd expected = geardyn_test::massMatrix(c.robot, c.q, mode).llt().solve(c.tau - h);
-      const VectorXd by_aba = geardyn::aba(model, data, c.q, c.dq, c.tau, rotor_model);
-      EXPECT_LT(relativeError(by_aba, expected), kTolerance) << label(index, mode);
-      EXPECT_LT(relativeError(geardyn::rnea(model, data, c.q, c.dq, by_aba, rotor_model), c.tau), kTolerance)
-          << label(index, mode);
-    }
-  }
 }
 
 // A two-joint wrist: joint 1 on the base, joint 2 on link 1, both about z, unit links.

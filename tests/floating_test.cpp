@@ -113,10 +113,7 @@ TEST(Floating, ForwardDynamicsInvertsInverseDynamics) {
     geardyn::Data<double> data(model);
     for (const RefMode mode : kModes) {
       const auto rotor_model = geardyn_test::toRotorModel(mode);
-      const MatrixXd B = geardyn_test::massMatrix(c.robot, c.q, mode);
-      const VectorXd h = geardyn_test::coriolisVector(c.robot, c.q, c.dq, mode) +
-                         geardyn_test::gravityVector(c.robot, c.q);
-      const VectorXd expected = B.llt().solve(c.tau - h);
+      const VectorXd expected = geardyn_test::forwardDynamics(c.robot, c.q, c.dq, c.tau, mode);
       const VectorXd by_aba = geardyn::aba(model, data, c.q, c.dq, c.tau, rotor_model);
       EXPECT_LT(relativeError(by_aba, expected), kTolerance) << label(index, mode);
       EXPECT_LT(relativeError(geardyn::forwardDynamics(model, data, c.q, c.dq, c.tau, rotor_model), expected),

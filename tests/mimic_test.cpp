@@ -136,9 +136,7 @@ TEST(Mimic, MassCoriolisAndForwardDynamicsEqualLagrange) {
                               geardyn_test::coriolisMatrix(c.robot, c.q, c.dq, mode)),
                 kTolerance)
           << label(index, mode);
-      const VectorXd h =
-          geardyn_test::coriolisVector(c.robot, c.q, c.dq, mode) + geardyn_test::gravityVector(c.robot, c.q);
-      const VectorXd ddq = B.llt().solve(c.tau - h);
+      const VectorXd ddq = geardyn_test::forwardDynamics(c.robot, c.q, c.dq, c.tau, mode);
       EXPECT_LT(relativeError(geardyn::forwardDynamics(model, data, c.q, c.dq, c.tau, rotor_model), ddq), kTolerance)
           << label(index, mode);
       EXPECT_LT(relativeError(geardyn::aba(model, data, c.q, c.dq, c.tau, rotor_model), ddq), kTolerance)

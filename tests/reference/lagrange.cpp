@@ -217,6 +217,12 @@ Eigen::VectorXd inverseDynamics(const RefRobot& robot, const Eigen::VectorXd& q,
   return massMatrix(robot, q, mode) * qdd + coriolisVector(robot, q, qd, mode) + gravityVector(robot, q);
 }
 
+Eigen::VectorXd forwardDynamics(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                const Eigen::VectorXd& tau, RefMode mode) {
+  detail::checkVelocitySize("tau", tau.size(), robot);
+  return massMatrix(robot, q, mode).llt().solve(tau - coriolisVector(robot, q, qd, mode) - gravityVector(robot, q));
+}
+
 // Kinetic energy as the quadratic form of eq (13): T = 1/2 qd^T B(q) qd.
 double kineticEnergy(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, RefMode mode) {
   detail::checkVelocitySize("qd", qd.size(), robot);

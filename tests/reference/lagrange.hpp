@@ -92,6 +92,10 @@ Eigen::VectorXd coriolisVector(const RefRobot& robot, const Eigen::VectorXd& q, 
 Eigen::VectorXd inverseDynamics(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                 const Eigen::VectorXd& qdd, RefMode mode);
 
+// Forward dynamics, eq (19) solved for qdd: B(q)^-1 (tau - C(q, qd) qd - g(q)), by Cholesky.
+Eigen::VectorXd forwardDynamics(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                const Eigen::VectorXd& tau, RefMode mode);
+
 // Kinetic energy 1/2 qd^T B(q) qd (eq 13), and summed body by body from velocities
 // obtained by differentiating the link poses (eqs 5, 9), as a check on eq (14).
 double kineticEnergy(const RefRobot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, RefMode mode);
