@@ -209,4 +209,28 @@ TEST(Allocation, CoupledRotorsAndMimicJointsAllocateNothing) {
   expectEveryAlgorithmAllocatesNothing(mimic, ", mimic joints");
 }
 
+// The motor torque map, once made, on a differential with a third motor in parallel.
+TEST(Allocation, MotorTorqueMapAllocatesNothing) {
+  geardyn::ModelBuilder<double> builder;
+  geardyn::Inertial<double> link;
+  link.mass = 1;
+  link.inertia = Eigen::Matrix3d::Identity() * 0.01;
+  builder.addJoint(geardyn::JointType::Revolute, 0, {}, Eigen::Vector3d::UnitZ(), link, "pitch");
+  builder.addJoint(geardyn::JointType::Revolute, 1, {}, Eigen::Vector3d::UnitY(), link, "roll");
+  for (const std::vector<geardyn::CouplingTerm<double>>& row :
+       {std::vector<geardyn::CouplingTerm<double>>{{1, 9.7}, {2, 9.7}}, {{1, 9.7}, {2, -9.7}}, {{2, 40.0}}}) {
+    geardyn::Rotor<double> rotor;
+    rotor.axial_inertia = rotor.transverse_inertia = 1e-4;
+    rotor.mount = 0;
+    rotor.center = Eigen::Vector3d(0, 0, -0.1);
+    rotor.axis = Eigen::Vector3d::UnitZ();
+    rotor.coupling = row;
+    builder.addRotor(rotor);
+  }
+  const auto model = builder.build();
+  geardyn::MotorTorqueMap<double> motor_torques(model);
+  const Eigen::Vector2d tau(3.0, -1.0);
+  expectNoAllocation([&](geardyn::RotorModel) { return motor_torques(tau).sum(); });
+}
+
 }  // namespace

@@ -413,6 +413,11 @@ TEST(Coupled, MotorTorquesDoTheJointsVirtualWork) {
                             VectorXd(tau.tail(model.nv() - first))),
               1e-10)
         << index;
+    // The map made once gives the same on another τ, and nothing of a free-flyer's wrench.
+    geardyn::MotorTorqueMap<double> map(model);
+    const VectorXd other = geardyn::rnea(model, data, c.q, c.dq, VectorXd(-c.ddq));
+    EXPECT_EQ(map(other), geardyn::motorTorques(model, other)) << index;
+    EXPECT_TRUE(map.matrix().leftCols(first).isZero()) << index;
     ++checked;
   }
   EXPECT_GT(checked, kRandomModels / 3);

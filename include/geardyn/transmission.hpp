@@ -32,20 +32,39 @@ template <class Scalar> MatrixX<Scalar> couplingMatrix(const Model<Scalar>& mode
   return gamma;
 }
 
-/// The motor torques τ_m (one per rotor, Model::rotors() order, each about its spin axis,
-/// reacting on its stator) whose virtual work is the joint torques τ on the actuated
-/// joints, Γ_Aᵀ τ_m = τ_A (docs/transmissions.md). The actuated joints are every joint but
-/// a floating base's free-flyer, whose τ (the trunk's wrench) no motor gives. Where the
-/// motors are redundant (more rotors than actuated joints, e.g. two motors in parallel) the
-/// result is the least-norm solution, Γ_A (Γ_Aᵀ Γ_A)⁻¹ τ_A. τ is typically rnea's, the
-/// joint-side torque of the rotor model of choice. Allocates: not for a control loop's hot
-/// path as it stands.
-/// @throws std::invalid_argument naming the actuated joints that no row reaches, or, when
-///         Γ_A has rank below their number, the joints whose torques the motors cannot set
-///         independently: the support of Γ_A's null space (for v in it, v · τ_A =
-///         (Γ_A v) · τ_m = 0 whatever τ_m).
-template <class Scalar, class T> VectorX<Scalar> motorTorques(const Model<Scalar>& model, const Eigen::MatrixBase<T>& tau) {
-  detail::checkVector<Scalar>(tau, model.nv(), "motorTorques", "tau");
+/// The motor torques as one linear map, factorised once: τ_m = G τ, G = (Γ_Aᵀ)⁺ on the
+/// actuated joints (every joint but a floating base's free-flyer, whose τ, the trunk's
+/// wrench, no motor gives; G's columns for it are zero), so that Γ_Aᵀ τ_m = τ_A
+/// (docs/transmissions.md). τ_m has one entry per rotor (Model::rotors() order), each
+/// about its spin axis, reacting on its stator. Where the motors are redundant (more rotors
+/// than actuated joints, e.g. two motors in parallel) τ_m is the least-norm solution,
+/// Γ_A (Γ_Aᵀ Γ_A)⁻¹ τ_A. τ is typically rnea's, the joint-side torque of the rotor model of
+/// choice. Making the map allocates; applying it does not.
+template <class Scalar> class MotorTorqueMap {
+ public:
+  /// @throws std::invalid_argument naming the actuated joints that no row reaches, or, when
+  ///         Γ_A has rank below their number, the joints whose torques the motors cannot set
+  ///         independently: the support of Γ_A's null space (for v in it, v · τ_A =
+  ///         (Γ_A v) · τ_m = 0 whatever τ_m).
+  explicit MotorTorqueMap(const Model<Scalar>& model);
+
+  /// τ_m for the joint torques τ (model.nv() entries), valid until the next call.
+  /// @throws std::invalid_argument if τ has the wrong size.
+  template <class T> const VectorX<Scalar>& operator()(const Eigen::MatrixBase<T>& tau) {
+    detail::checkVector<Scalar>(tau, static_cast<int>(map_.cols()), "motorTorques", "tau");
+    motor_torques_.noalias() = map_ * tau;
+    return motor_torques_;
+  }
+
+  /// G (rotors × nv): τ_m = G τ.
+  const MatrixX<Scalar>& matrix() const { return map_; }
+
+ private:
+  MatrixX<Scalar> map_;
+  VectorX<Scalar> motor_torques_;
+};
+
+template <class Scalar> MotorTorqueMap<Scalar>::MotorTorqueMap(const Model<Scalar>& model) {
   const MatrixX<Scalar> gamma = couplingMatrix(model);
   const int first = model.hasFloatingBase() ? 6 : 0, actuated = model.nv() - first;
   std::vector<std::string> labels(actuated), without;
@@ -81,7 +100,17 @@ template <class Scalar, class T> VectorX<Scalar> motorTorques(const Model<Scalar
                                 "joints " + joined(coupled) + " independently (some combination of them is 0 whatever "
                                 "the motor torques)");
   }
-  return decomposition.solve(VectorX<Scalar>(tau.tail(actuated)));
+  map_ = MatrixX<Scalar>::Zero(gamma.rows(), model.nv());
+  map_.rightCols(actuated) = decomposition.pseudoInverse();
+  motor_torques_ = VectorX<Scalar>::Zero(gamma.rows());
+}
+
+/// The motor torques τ_m for the joint torques τ: MotorTorqueMap(model)(τ), made for one
+/// call (allocates; for many τ make the map once).
+/// @throws std::invalid_argument as MotorTorqueMap's constructor, or if τ has the wrong size.
+template <class Scalar, class T> VectorX<Scalar> motorTorques(const Model<Scalar>& model, const Eigen::MatrixBase<T>& tau) {
+  detail::checkVector<Scalar>(tau, model.nv(), "motorTorques", "tau");
+  return MotorTorqueMap<Scalar>(model)(tau);
 }
 
 }  // namespace geardyn

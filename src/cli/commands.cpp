@@ -551,11 +551,12 @@ Eigen::VectorXd heldPositions(const TorquesRequest& request, const Model<double>
 
 // ---- Motor torques, for `torques --motor-torques` ------------------------------------
 
-/// Refuses, before any output, a model whose motor torques geardyn::motorTorques cannot
-/// give (which depends on the model only, not on the row): an Error naming the joints.
-void checkMotorTorques(const Model<double>& model, const std::string& path) {
+/// The motor torque map of `model`, made before any output: an Error naming the joints
+/// where the motors cannot give the joint torques (which depends on the model only, not on
+/// the row).
+MotorTorqueMap<double> motorTorqueMap(const Model<double>& model, const std::string& path) {
   try {
-    static_cast<void>(motorTorques(model, Eigen::VectorXd::Zero(model.nv())));
+    return MotorTorqueMap<double>(model);
   } catch (const std::invalid_argument& error) {
     const std::string message = error.what(), prefix = "motorTorques: ";
     throw Error(path + ": --motor-torques: " + (message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message));
@@ -890,7 +891,8 @@ void torques(const TorquesRequest& request, std::istream& standard_input, std::o
   const std::vector<int> read = selectJoints("torques", model, request.model.path, request.joints);
   std::array<Eigen::VectorXd, 3> state{heldPositions(request, model, report, read, warnings), Eigen::VectorXd::Zero(nv),
                                        Eigen::VectorXd::Zero(nv)};
-  if (request.motor_torques) checkMotorTorques(model, request.model.path);
+  std::optional<MotorTorqueMap<double>> motor_torques;
+  if (request.motor_torques) motor_torques.emplace(motorTorqueMap(model, request.model.path));
 
   std::ifstream file;
   csv::Reader reader(openStates(request.states_path, standard_input, file), statesName(request.states_path));
@@ -962,9 +964,9 @@ void torques(const TorquesRequest& request, std::istream& standard_input, std::o
     for (const int i : free_flyers) checkQuaternion(model, i, state[0], reader.source(), row.line);
     limits.check(row.line, state[0], state[1]);
     const Eigen::VectorXd& tau = rnea(model, data, state[0], state[1], state[2], request.rotor_model);
-    if (request.motor_torques) {
+    if (motor_torques) {
       values.head(first) = tau.head(first);
-      values.tail(values.size() - first) = motorTorques(model, tau);
+      values.tail(values.size() - first) = (*motor_torques)(tau);
     } else {
       values = tau;
     }
