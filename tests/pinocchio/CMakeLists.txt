@@ -20,7 +20,8 @@
 #                             its mount gives that back), reduced by P (v_ext = P v):
 #                             tau = P^T tau_ext, M = P^T M_ext P, h = P^T h_ext, ddq = M^-1 (tau - h).
 # --full compares rnea, nonlinearEffects (pinocchio::nonLinearEffects), massMatrix
-# (pinocchio::crba, symmetrised, whole) and aba (pinocchio::aba with the same random tau;
+# (pinocchio::crba, symmetrised, whole), gravity (pinocchio::computeGeneralizedGravity) and
+# aba (pinocchio::aba with the same random tau;
 # held to 1e-9 where cond(M) <= 1e6, reported otherwise, its backward error always;
 # skipped where M is singular: massless links without armature); without it, rnea alone.
 # --frames N adds, for N states, on the model without rotors, every geardyn frame against
@@ -40,6 +41,35 @@
 # loaders pair talos.srdf with the talos_data URDFs (this rule adds
 # talos_reduced_corrected.urdf) and simple_humanoid.srdf with simple_humanoid.urdf, the
 # only pairs whose SRDF has <rotor_params>. (The 6.0.0 wheel has no Python loaders to ask.)
+#
+# pinocchio_corpus_mimic: the same files with mimic joints followed in both: geardyn's
+# default (LoadOptions::MimicJoints::Follow; the dump's --mimic) against
+# pinocchio::urdf::buildModel(path, model, false, mimic = true) (the compare's --mimic). A
+# JointModelMimic has no coordinate of its own (its idx_q, idx_v are its source's, nq = nv
+# = 0), and Pinocchio 4.1's rnea, nonLinearEffects, computeGeneralizedGravity, crba, frame
+# placements, velocities, accelerations and Jacobians, centre of mass and its Jacobian and
+# centroidal map give, as geardyn, the independent coordinates' quantities by virtual work
+# (tau = P^T tau_tree, M = P^T M_tree P, J = J_tree P): all are compared. What its mimic
+# joints do not support is computed on its model of the same file with every joint
+# independent (mimic = false, the "tree"), reduced by P from each JointModelMimic's scaling
+# (and q_tree from its offset): the extended tree of the complete model, aba (pinocchio::aba
+# refuses mimic joints; M^-1 (tau - h) instead) and frameJacobianTimeVariation (its mimic
+# model's differs from dJ_tree P in LOCAL: reported, not held to the tolerance). geardyn's
+# aba refuses mimic joints for now: the dump says so once, aba is then not compared, and
+# forwardDynamics is, on every model with mimic joints. The mimic relations (source,
+# multiplier, offset) must be the same in both. Pinocchio refuses three files more than
+# without mimic joints (romeo.urdf, talos_full_v2.urdf, talos_full_v2_box.urdf): it adds
+# joints depth first, a link's children by name, and needs a mimicked joint before its
+# mimic, which these files do not have (the listing names the joints); and
+# alex_psyonic_hands.urdf, whose <mimic> elements name joints that do not exist, both
+# refuse in either mode. Files without mimic joints give the same results in both modes.
+#
+# pinocchio_mimic.<name>: URDFs with mimic joints, followed in both, one test each, the
+# number of mimic joints required (--expect-mimic): example-robot-data's Panda with its
+# fingers (1) and Baxter (2) with --full --frames 3; the Panda with random rotors and
+# coupling rows (--synthetic-rotors --coupled-rotors: rotors on the mimic finger too, rows
+# with an entry on it, which both re-express on its source times the multiplier); the PR2
+# (10 mimic joints) on a free-flyer with random rotors.
 #
 # pinocchio_corpus_floating: the same files with a free-flyer root in both
 # (LoadOptions::floating_base; buildModel(path, JointModelFreeFlyer(), model)) and random
@@ -335,6 +365,32 @@ if(robots_dir)
       --root "${robots_dir}" --label "example-robot-data ${robot_data_version}" --floating-base --synthetic-rotors
       --full --frames 2 --samples 10)
   set_tests_properties(pinocchio_corpus_floating PROPERTIES TIMEOUT 300 LABELS pinocchio)
+  # The same files with mimic joints followed in both: geardyn's default
+  # (LoadOptions::MimicJoints::Follow), Pinocchio's buildModel with mimic = true.
+  add_test(NAME pinocchio_corpus_mimic
+    COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>" --corpus "${corpus_list}"
+      --root "${robots_dir}" --label "example-robot-data ${robot_data_version}" --mimic --full --frames 2)
+  set_tests_properties(pinocchio_corpus_mimic PROPERTIES TIMEOUT 300 LABELS pinocchio)
+
+  # URDFs with mimic joints one test each, followed in both (see the header):
+  # name|file under robots/|mimic joints|options.
+  set(mimic_robots
+    "panda|panda_description/urdf/panda.urdf|1|--frames 3"
+    "baxter|baxter_description/urdf/baxter.urdf|2|--frames 3"
+    "panda_rotors|panda_description/urdf/panda.urdf|1|--synthetic-rotors --coupled-rotors --frames 2 --samples 15 --expect-coupling --expect-transmissions"
+    "pr2_floating|pr2_description/urdf/pr2.urdf|10|--floating-base --synthetic-rotors --frames 2 --samples 10 --expect-coupling --expect-trunk-rotors")
+  foreach(entry IN LISTS mimic_robots)
+    string(REPLACE "|" ";" entry "${entry}")
+    list(GET entry 0 name)
+    list(GET entry 1 file)
+    list(GET entry 2 mimic_count)
+    list(GET entry 3 options)
+    separate_arguments(options)
+    add_test(NAME pinocchio_mimic.${name}
+      COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>" --urdf "${robots_dir}/${file}"
+        --mimic --full --expect-mimic ${mimic_count} ${options})
+    set_tests_properties(pinocchio_mimic.${name} PROPERTIES TIMEOUT 120 LABELS pinocchio)
+  endforeach()
 
   # Floating-base robots one test each: a free-flyer root (Pinocchio:
   # buildModel(path, JointModelFreeFlyer(), model)), random rotors on every joint (some on

@@ -10,16 +10,25 @@
 //   --coupled-rotors     coupling rows added with ModelBuilder::addRotor, beside the file's
 //                        (or the synthetic) rotors: a differential, belts, a second rotor on
 //                        a joint (drawn from <seed>; see coupledRotors)
-//   --full               besides rnea: nonlinearEffects, massMatrix and aba for every rotor model
+//   --mimic              LoadOptions::MimicJoints::Follow: <mimic> joints follow their source
+//                        (without it they load as independent joints, as Pinocchio's
+//                        buildModel without mimic loads them)
+//   --full               besides rnea: nonlinearEffects, massMatrix and aba for every rotor
+//                        model, and gravity; with mimic joints also forwardDynamics
 //   --frames N           for the first N samples, the kinematics of every frame and the centre
 //                        of mass and centroidal momentum, of the model without rotors; and the
 //                        centroidal momentum of the complete model
 //
-//   geardyn-pinocchio-dump 3
+//   geardyn-pinocchio-dump 4
 //   warning <text>                                    (each LoadReport warning, one line)
 //   gravity gx gy gz
 //   sizes nq nv joints
-//   joint i name revolute|prismatic|freeflyer idx_q nq idx_v nv   (i = 1..joints, geardyn's numbering)
+//   joint i name revolute|prismatic|freeflyer idx_q nq idx_v nv [mimic source multiplier offset]
+//                 (i = 1..joints, geardyn's numbering; a mimic joint: nq = nv = 0, its
+//                  source's indices, and Model::mimic(i): q_i = multiplier q_source + offset,
+//                  source the name of an independent joint)
+//   unsupported aba <message>                         (--full, with mimic joints: aba refused
+//                                                      them, and no aba_<m> follows)
 //   rotor r I_m I_t m mount cx cy cz zx zy zz in_mount_inertial entries j_1 gamma_1 ... j_e gamma_e
 //                 (r = 1..: Model::rotors(); mount: name of the joint moving the mount link,
 //                  "-" for link 0; centre and axis in the mount link's frame; its coupling
@@ -30,6 +39,9 @@
 //   tau_<m> (nv)          rnea, m = norotor (the model rebuilt without rotors), rigid,
 //                         approximate, complete
 //   nle_<m> (nv) / M_<m> (nv x nv, row by row) / aba_<m> (nv)           (--full)
+//   fd_<m> (nv)           forwardDynamics (--full, a model with mimic joints)
+//   g_norotor (nv) / g_rigid (nv)   gravity, of the model without rotors and of the model
+//                         (the same in every rotor model: rotors enter it as rigid bodies)
 //   com (9: c, dc, ddc) / Jcom (3 x nv) / hg (6) / Ag (6 x nv)          (--frames, no rotors)
 //   hg_complete (6) / Ag_complete (6 x nv) / com_complete (3)           (--frames)
 //                 (these seven only when links 1..n have mass: geardyn's centre of mass
@@ -219,9 +231,10 @@ void coupledRotors(const Model<double>& model, geardyn::ModelBuilder<double>& bu
   }
 }
 
-// The model again with the same joints, placements, axes, limits, frames and link
-// inertials (also those that no rigid body has, which the loader loads with a warning),
-// the rotors asked for, and with `coupled` the coupling rows of coupledRotors besides.
+// The model again with the same joints, placements, axes, limits, mimic relations, frames
+// and link inertials (also those that no rigid body has, which the loader loads with a
+// warning), the rotors asked for, and with `coupled` the coupling rows of coupledRotors
+// besides.
 Model<double> rebuild(const Model<double>& model, Rotors rotors, std::mt19937& random, bool coupled = false,
                       std::mt19937* coupled_random = nullptr) {
   geardyn::ModelBuilder<double> builder(model.linkName(0));
@@ -234,6 +247,9 @@ Model<double> rebuild(const Model<double>& model, Rotors rotors, std::mt19937& r
     builder.addJoint(model.jointType(i), model.parent(i), model.placement(i), model.axis(i), model.linkInertial(i),
                      model.jointName(i), model.linkName(i));
     if (model.limits(i)) builder.setLimits(i, *model.limits(i));
+  }
+  for (int i = 1; i <= model.jointCount(); ++i) {
+    if (const auto& mimic = model.mimic(i)) builder.setMimic(i, mimic->source, mimic->multiplier, mimic->offset);
   }
   const auto& frames = model.frames();
   for (size_t k = static_cast<size_t>(model.jointCount()) + 1; k < frames.size(); ++k) {
@@ -352,6 +368,7 @@ const char* typeName(JointType type) {
 int main(int argc, char** argv) {
   geardyn::urdf::LoadOptions options;
   // The peer is Pinocchio's buildModel without mimic joints: load them as it does.
+  // --mimic: geardyn's default, against Pinocchio's buildModel with mimic = true.
   options.mimic_joints = geardyn::urdf::LoadOptions::MimicJoints::Independent;
   bool synthetic = false, coupled = false, full = false;
   int frame_samples = 0;
@@ -361,12 +378,13 @@ int main(int argc, char** argv) {
     if (arg == "--floating-base") options.floating_base = true;
     else if (arg == "--synthetic-rotors") synthetic = true;
     else if (arg == "--coupled-rotors") coupled = true;
+    else if (arg == "--mimic") options.mimic_joints = geardyn::urdf::LoadOptions::MimicJoints::Follow;
     else if (arg == "--full") full = true;
     else if (arg == "--frames" && a + 1 < argc) frame_samples = std::stoi(argv[++a]);
     else positional.push_back(arg);
   }
   if (positional.size() != 3 && positional.size() != 4) {
-    std::cerr << "usage: geardyn-pinocchio-dump [--floating-base] [--synthetic-rotors] [--coupled-rotors] [--full] "
+    std::cerr << "usage: geardyn-pinocchio-dump [--floating-base] [--synthetic-rotors] [--coupled-rotors] [--mimic] [--full] "
                  "[--frames N] "
                  "<file.urdf> <samples> <seed> [<file.srdf>]\n";
     return 2;
@@ -377,7 +395,7 @@ int main(int argc, char** argv) {
   if (positional.size() == 4) options.srdf = positional[3];
   std::mt19937 random(seed), rotor_random(seed ^ 0x9e3779b9u), coupled_random(seed ^ 0x7f4a7c15u);
 
-  std::printf("geardyn-pinocchio-dump 3\n");
+  std::printf("geardyn-pinocchio-dump 4\n");
   try {
     geardyn::urdf::LoadReport report;
     const Model<double> loaded = geardyn::urdf::loadFile(path, options, &report);
@@ -394,8 +412,12 @@ int main(int argc, char** argv) {
     std::printf("gravity %.17g %.17g %.17g\nsizes %d %d %d\n", g.x(), g.y(), g.z(), model.nq(), nv, n);
     for (int i = 1; i <= n; ++i) {
       const geardyn::JointCoordinates& c = model.coordinates(i);
-      std::printf("joint %d %s %s %d %d %d %d\n", i, model.jointName(i).c_str(), typeName(model.jointType(i)), c.idx_q,
+      std::printf("joint %d %s %s %d %d %d %d", i, model.jointName(i).c_str(), typeName(model.jointType(i)), c.idx_q,
                   c.nq, c.idx_v, c.nv);
+      if (const auto& mimic = model.mimic(i)) {
+        std::printf(" mimic %s %.17g %.17g", model.jointName(mimic->source).c_str(), mimic->multiplier, mimic->offset);
+      }
+      std::printf("\n");
     }
     for (size_t r = 0; r < model.rotors().size(); ++r) {
       const geardyn::Rotor<double>& rotor = model.rotors()[r];
@@ -415,6 +437,17 @@ int main(int argc, char** argv) {
     }
 
     geardyn::Data<double> data(model), bare_data(bare);
+    // aba may refuse mimic joints: then it is said once, and forwardDynamics stands in.
+    bool aba_takes_model = true;
+    if (full && model.hasMimicJoints()) {
+      try {
+        const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nv);
+        geardyn::aba(model, data, geardyn::neutral(model), zero, zero);
+      } catch (const std::invalid_argument& e) {
+        aba_takes_model = false;
+        std::printf("unsupported aba %s\n", oneLine(e.what()).c_str());
+      }
+    }
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     const struct {
       const char* name;
@@ -450,7 +483,16 @@ int main(int argc, char** argv) {
         if (!full) continue;
         print(("nle_" + name).c_str(), geardyn::nonlinearEffects(m, d, q, dq, variant.rotor_model).transpose());
         print(("M_" + name).c_str(), geardyn::massMatrix(m, d, q, variant.rotor_model));
-        print(("aba_" + name).c_str(), geardyn::aba(m, d, q, dq, tau_in, variant.rotor_model).transpose());
+        if (aba_takes_model) {
+          print(("aba_" + name).c_str(), geardyn::aba(m, d, q, dq, tau_in, variant.rotor_model).transpose());
+        }
+        if (m.hasMimicJoints()) {
+          print(("fd_" + name).c_str(), geardyn::forwardDynamics(m, d, q, dq, tau_in, variant.rotor_model).transpose());
+        }
+      }
+      if (full) {
+        print("g_norotor", geardyn::gravity(bare, bare_data, q).transpose());
+        print("g_rigid", geardyn::gravity(model, data, q).transpose());
       }
       if (s < frame_samples) printKinematics(bare, model, q, dq, ddq);
     }

@@ -9,6 +9,7 @@
 #include <pinocchio/multibody/model.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -109,9 +110,77 @@ class Comparisons {
   std::map<std::string, size_t> index_;
 };
 
+// Pinocchio's mimic joints (buildModel with mimic = true: JointModelMimic, no coordinate
+// of its own, q_mimic = scaling q_mimicked + offset) against Pinocchio's model of the same
+// file with every joint independent (mimic = false, "the tree"): q_tree from the mimic
+// model's q, and v_tree = P v, joint by joint by name, with each JointModelMimic's scaling
+// and offset. The identity when the model has no mimic joint.
+struct TreeMap {
+  struct Joint {
+    int tree_q = 0, nq = 0;  // the joint's coordinates in the tree's q
+    int q = 0;               // its own (a mimic joint: its mimicked joint's) in the model's q
+    bool mimic = false;
+    double scaling = 1, offset = 0;
+  };
+  std::vector<Joint> joints;
+  Eigen::MatrixXd P;  // tree.nv x model.nv
+
+  // q_tree; a continuous joint's (cos, sin) as an angle, scaled and shifted.
+  Eigen::VectorXd configuration(const Eigen::VectorXd& q, Eigen::Index tree_nq) const {
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(tree_nq);
+    for (const Joint& j : joints) {
+      if (!j.mimic) {
+        out.segment(j.tree_q, j.nq) = q.segment(j.q, j.nq);
+      } else if (j.nq == 1) {
+        out[j.tree_q] = j.scaling * q[j.q] + j.offset;
+      } else {  // nq == 2: a continuous joint following a continuous joint
+        const double angle = j.scaling * std::atan2(q[j.q + 1], q[j.q]) + j.offset;
+        out[j.tree_q] = std::cos(angle);
+        out[j.tree_q + 1] = std::sin(angle);
+      }
+    }
+    return out;
+  }
+};
+
+inline TreeMap treeMap(const pin::Model& model, const pin::Model& tree) {
+  if (model.nv > tree.nv || model.njoints != tree.njoints) fail("treeMap: the models are not of the same robot");
+  TreeMap out;
+  out.P = Eigen::MatrixXd::Zero(tree.nv, model.nv);
+  for (pin::JointIndex t = 1; t < tree.joints.size(); ++t) {
+    if (!model.existJointName(tree.names[t])) fail("treeMap: no joint '" + tree.names[t] + "' in the mimic model");
+    const pin::JointIndex j = model.getJointId(tree.names[t]);
+    TreeMap::Joint joint;
+    joint.tree_q = tree.idx_qs[t];
+    joint.nq = tree.nqs[t];
+    joint.q = model.idx_qs[j];  // a mimic joint's: its mimicked joint's
+    const auto* mimic = boost::get<pin::JointModelMimic>(&model.joints[j].toVariant());
+    if (mimic) {
+      joint.mimic = true;
+      joint.scaling = mimic->scaling();
+      joint.offset = mimic->offset();
+      if (tree.nvs[t] != 1) fail("treeMap: mimic joint '" + tree.names[t] + "' has several velocities");
+      out.P(tree.idx_vs[t], model.idx_vs[j]) = joint.scaling;
+    } else {
+      if (model.nqs[j] != tree.nqs[t] || model.nvs[j] != tree.nvs[t]) fail("treeMap: joint '" + tree.names[t] + "' differs");
+      for (int k = 0; k < tree.nvs[t]; ++k) out.P(tree.idx_vs[t] + k, model.idx_vs[j] + k) = 1;
+    }
+    out.joints.push_back(joint);
+  }
+  return out;
+}
+
 // The Pinocchio models a case compares with, and their data.
 struct Models {
   pin::Model plain, rotors, armature;
+  // Pinocchio's same robot with every joint independent and the map onto it: `plain` itself
+  // and the identity without mimic joints. The extended trees are built on it (their P
+  // includes tree_map.P), and it computes what Pinocchio's mimic joints do not support
+  // (aba; frameJacobianTimeVariation, which its mimic model gets wrong).
+  pin::Model tree;
+  TreeMap tree_map;
+  std::vector<pin::FrameIndex> tree_frame_ids;
+  bool mimic = false;  // plain has mimic joints
   std::vector<RotorBody> bodies;
   ExtendedTree extended;
   // The same without the rotors on link 0, for the centroidal quantities: geardyn leaves

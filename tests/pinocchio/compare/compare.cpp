@@ -42,8 +42,15 @@
 // Random states come from geardyn (randomConfiguration, within the joint limits); Pinocchio
 // gets the same configuration joint by joint (a free-flyer's seven coordinates as they are,
 // a continuous joint's angle as cos, sin). Both load mimic joints as independent joints
-// (Pinocchio's default, mimic = false). Each comparison is the largest over samples (and
-// frames) of |Δ|∞ / max(|Pinocchio's|∞, 1).
+// (Pinocchio's default, mimic = false), or with --mimic both follow them (geardyn's
+// default; buildModel with mimic = true): q, v are then the independent joints', the mimic
+// relations must be the same in both, and what Pinocchio's mimic joints do not support (aba,
+// frameJacobianTimeVariation, and the extended tree) is computed on Pinocchio's model of the
+// same file with every joint independent (the "tree", mimic = false), reduced by
+// P = ∂v_tree/∂v from each JointModelMimic's scaling (common.hpp, TreeMap). With --full also
+// gravity (pinocchio::computeGeneralizedGravity) and, on a model with mimic joints, geardyn's
+// forwardDynamics; geardyn's aba where it takes the model. Each comparison is the largest
+// over samples (and frames) of |Δ|∞ / max(|Pinocchio's|∞, 1).
 //
 // --coupled-rotors has the geardyn side add coupling rows with ModelBuilder::addRotor (a
 // differential, belts, a second rotor on a joint: dump.cpp's coupledRotors), which it
@@ -62,8 +69,10 @@
 //     <rotor_params> both load): a file Pinocchio refuses is listed, not compared; every
 //     other one geardyn must load and match. Prints one line a file and a summary; exit
 //     status 0 when every file that Pinocchio loads passes.
-//   options: [--floating-base] [--synthetic-rotors] [--coupled-rotors] [--full] [--frames N]
-//       [--samples N] [--seed S] [--tolerance T]
+//   options: [--floating-base] [--synthetic-rotors] [--coupled-rotors] [--mimic] [--full]
+//       [--frames N] [--samples N] [--seed S] [--tolerance T] [--expect-mimic N] (the number
+//       of mimic joints both must have); a corpus with --mimic fails if no file with mimic
+//       joints passes.
 #include "common.hpp"
 
 #include <pinocchio/algorithm/aba.hpp>
@@ -99,6 +108,8 @@ using namespace geardyn_pinocchio;
 struct Joint {
   std::string name, type;  // type: revolute, prismatic or freeflyer
   int idx_q = 0, nq = 1, idx_v = 0, nv = 1;
+  std::string mimic_source;  // a mimic joint's independent source; empty: none
+  double multiplier = 1, offset = 0;
 };
 
 struct Rotor {
@@ -123,6 +134,10 @@ struct Dump {
   std::vector<Rotor> rotors;
   std::vector<FrameLine> frames;
   std::vector<Sample> samples;
+  std::string aba_unsupported;  // why aba refused the model (mimic joints); empty: it did not
+  int mimicJoints() const {
+    return static_cast<int>(std::count_if(joints.begin(), joints.end(), [](const Joint& j) { return !j.mimic_source.empty(); }));
+  }
 };
 
 struct Settings {
@@ -131,10 +146,12 @@ struct Settings {
   unsigned seed = 20240601;
   double tolerance = 1e-9;
   bool floating_base = false, synthetic_rotors = false, coupled_rotors = false, full = false;
+  bool mimic = false;  // mimic joints followed in both (Pinocchio's buildModel with mimic = true)
   int frame_samples = 0;
   bool expect_coupling = false, expect_trunk_rotors = false, expect_transmissions = false;
   int expect_armature = -1;  // number of joints with k_r² I_m > 0 geardyn must read; -1: any
   int expect_warnings = -1;  // number of geardyn load warnings; -1: any
+  int expect_mimic = -1;     // number of mimic joints both must have; -1: any
 };
 
 std::string shellQuote(const std::string& word) {
@@ -162,6 +179,7 @@ Dump runDump(const Settings& settings, const std::string& urdf, const std::strin
   if (settings.floating_base) command += " --floating-base";
   if (settings.synthetic_rotors) command += " --synthetic-rotors";
   if (settings.coupled_rotors) command += " --coupled-rotors";
+  if (settings.mimic) command += " --mimic";
   if (settings.full) command += " --full";
   if (settings.frame_samples > 0) command += " --frames " + std::to_string(settings.frame_samples);
   command += " " + shellQuote(urdf) + " " + std::to_string(samples) + " " + std::to_string(settings.seed) +
@@ -185,8 +203,14 @@ Dump runDump(const Settings& settings, const std::string& urdf, const std::strin
     if (key == "geardyn-pinocchio-dump") {
       int version = 0;
       line >> version;
-      if (version != 3) fail("geardyn-pinocchio-dump speaks format " + std::to_string(version) + ", not 3");
+      if (version != 4) fail("geardyn-pinocchio-dump speaks format " + std::to_string(version) + ", not 4");
       header = true;
+    } else if (key == "unsupported") {
+      std::string what;
+      line >> what;
+      if (what != "aba") fail("geardyn-pinocchio-dump: bad line '" + raw + "'");
+      std::getline(line >> std::ws, out.aba_unsupported);
+      if (out.aba_unsupported.empty()) out.aba_unsupported = "(no message)";
     } else if (key == "warning") {
       out.warnings.push_back(raw.size() > 8 ? raw.substr(8) : std::string());
     } else if (key == "error") {
@@ -204,6 +228,11 @@ Dump runDump(const Settings& settings, const std::string& urdf, const std::strin
       Joint j;
       line >> i >> j.name >> j.type >> j.idx_q >> j.nq >> j.idx_v >> j.nv;
       if (!line) fail("geardyn-pinocchio-dump: bad line '" + raw + "'");
+      std::string mimic;
+      if (line >> mimic) {
+        line >> j.mimic_source >> j.multiplier >> j.offset;
+        if (mimic != "mimic" || !line || j.mimic_source.empty()) fail("geardyn-pinocchio-dump: bad line '" + raw + "'");
+      }
       out.joints.push_back(j);
     } else if (key == "rotor") {
       Rotor r;
@@ -268,7 +297,26 @@ Mapping mapJoints(const pin::Model& model, const Dump& dump) {
     const Joint& joint = dump.joints[i - 1];
     if (!model.existJointName(joint.name)) fail("pinocchio has no joint named '" + joint.name + "'");
     const pin::JointIndex j = model.getJointId(joint.name);
-    const std::string shortname = model.joints[j].shortname();
+    // A mimic joint (buildModel with mimic = true) moves as the joint it wraps.
+    const auto* mimic = boost::get<pin::JointModelMimic>(&model.joints[j].toVariant());
+    const std::string shortname = mimic ? mimic->jmodel().shortname() : model.joints[j].shortname();
+    if (static_cast<bool>(mimic) != !joint.mimic_source.empty()) {
+      fail("joint '" + joint.name + "' is a mimic joint in " + (mimic ? "pinocchio" : "geardyn") + ", not in " +
+           (mimic ? "geardyn" : "pinocchio"));
+    }
+    if (mimic) {
+      const auto at = std::find(model.mimicking_joints.begin(), model.mimicking_joints.end(), j);
+      if (at == model.mimicking_joints.end()) fail("joint '" + joint.name + "': not in pinocchio's mimicking_joints");
+      const std::string& source = model.names[model.mimicked_joints[static_cast<size_t>(at - model.mimicking_joints.begin())]];
+      const auto close = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)); };
+      if (source != joint.mimic_source || !close(joint.multiplier, mimic->scaling()) || !close(joint.offset, mimic->offset())) {
+        std::ostringstream message;
+        message << "mimic joint '" << joint.name << "': geardyn q = " << joint.multiplier << " q_" << joint.mimic_source
+                << " + " << joint.offset << ", pinocchio q = " << mimic->scaling() << " q_" << source << " + "
+                << mimic->offset();
+        fail(message.str());
+      }
+    }
     const bool free = shortname == "JointModelFreeFlyer";
     if (free != (joint.type == "freeflyer") || (!free && isPrismatic(shortname) != (joint.type == "prismatic"))) {
       fail("joint '" + joint.name + "': geardyn " + joint.type + ", pinocchio " + shortname);
@@ -322,7 +370,18 @@ struct Result {
   std::string message;  // why Pinocchio or geardyn refused, or what failed
   std::string details;  // the comparison table
   std::string summary;  // one line: joints, rotors, worst errors
+  int mimic_joints = 0;  // compared as mimic joints (--mimic)
 };
+
+// x in the shortest %g form that reads back as x.
+std::string number(double x) {
+  char text[32];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
+    if (std::strtod(text, nullptr) == x) break;
+  }
+  return text;
+}
 
 std::string scientific(double x) {
   std::ostringstream s;
@@ -395,18 +454,50 @@ Transmissions countTransmissions(const pin::Model& model, const std::vector<Roto
   return out;
 }
 
+// Why Pinocchio's buildModel with mimic = true refused a file that geardyn loads with its
+// mimic joints (`dump`), where the reason is the order: Pinocchio adds joints depth first, a
+// link's children by name, and needs a mimicked joint added before its mimic joint. Empty
+// if that is not it.
+template <class Build>
+std::string mimicOrder(const Case& c, const Build& build, const Dump& dump) {
+  pin::Model tree;
+  try {
+    build(tree, false);
+  } catch (const std::exception&) {
+    return "";
+  }
+  std::string out;
+  for (const Joint& joint : dump.joints) {
+    if (joint.mimic_source.empty() || !tree.existJointName(joint.name) || !tree.existJointName(joint.mimic_source)) continue;
+    const pin::JointIndex mimic = tree.getJointId(joint.name), source = tree.getJointId(joint.mimic_source);
+    if (mimic < source) {
+      out += (out.empty() ? "" : ", ") + joint.name + " (" + std::to_string(mimic) + ") before " + joint.mimic_source +
+             " (" + std::to_string(source) + ")";
+    }
+  }
+  if (out.empty()) return "";
+  return " (in Pinocchio's depth-first order, a link's children by name, a mimic joint comes before the joint it "
+         "mimics: " + out + "; geardyn loads " + c.urdf.substr(c.urdf.find_last_of('/') + 1) + " with " +
+         std::to_string(dump.mimicJoints()) + " mimic joints)";
+}
+
 // Loads `c` with both libraries and compares; never throws.
 Result compareCase(const Case& given, const Settings& settings) {
   // With --synthetic-rotors the SRDF's rotors would be replaced: it is not read.
   const Case c{given.urdf, settings.synthetic_rotors ? std::string() : given.srdf};
   Result result;
   Models m;
-  try {
+  // --mimic: Pinocchio's mimic joints (JointModelMimic), and the same file with every joint
+  // independent, the tree.
+  const auto build = [&](pin::Model& model, bool mimic) {
     if (settings.floating_base) {
-      pin::urdf::buildModel(c.urdf, pin::JointModelFreeFlyer(), m.plain);
+      pin::urdf::buildModel(c.urdf, pin::JointModelFreeFlyer(), model, false, mimic);
     } else {
-      pin::urdf::buildModel(c.urdf, m.plain);
+      pin::urdf::buildModel(c.urdf, model, false, mimic);
     }
+  };
+  try {
+    build(m.plain, settings.mimic);
   } catch (const std::exception& e) {
     result.outcome = Outcome::PinocchioRefuses;
     result.message = e.what();
@@ -415,6 +506,7 @@ Result compareCase(const Case& given, const Settings& settings) {
       const Dump dump = runDump(settings, c.urdf, c.srdf, 0);
       result.geardyn_loaded = dump.error.empty();
       if (!dump.error.empty()) result.message += " (geardyn: " + dump.error + ")";
+      if (settings.mimic && dump.error.empty()) result.message += mimicOrder(c, build, dump);
     } catch (const std::exception&) {
     }
     return result;
@@ -435,6 +527,19 @@ Result compareCase(const Case& given, const Settings& settings) {
     plain.armature.setZero();
     const Mapping map = mapJoints(plain, dump);
     const int nq = dump.nq, nv = dump.nv;
+    m.mimic = !plain.mimicking_joints.empty();
+    if (m.mimic) {
+      build(m.tree, false);
+      m.tree.gravity.linear(dump.gravity);
+      m.tree.armature.setZero();
+    } else {
+      m.tree = plain;
+    }
+    m.tree_map = treeMap(plain, m.tree);
+    const int mimic_joints = dump.mimicJoints();
+    const auto treeJoint = [&](int geardyn_joint) {
+      return m.tree.getJointId(dump.joints.at(static_cast<size_t>(geardyn_joint - 1)).name);
+    };
 
     // Each rotor's rigid body on its mount link (unless the URDF's inertial holds it
     // already): mass at its centre, inertia I_t 1 + (I_m − I_t) z zᵀ, in the mount
@@ -443,12 +548,13 @@ Result compareCase(const Case& given, const Settings& settings) {
     bool any_rigid_body = false;
     int trunk_rotors = 0, base_rotors = 0;
     const bool floating = !dump.joints.empty() && dump.joints.front().type == "freeflyer";
+    // The bodies' joints and mounts are the tree's (a row's entry on a mimic joint stays on
+    // it there, and the tree map takes it to its source).
     for (const Rotor& r : dump.rotors) {
       RotorBody body;
-      for (const auto& [joint, ratio] : r.coupling) {
-        body.coupling.push_back({map.ids.at(static_cast<size_t>(joint - 1)), ratio});
-      }
-      body.mount = mountJoint(plain, r.mount);
+      for (const auto& [joint, ratio] : r.coupling) body.coupling.push_back({treeJoint(joint), ratio});
+      body.mount = mountJoint(m.tree, r.mount);
+      const pin::JointIndex mount = mountJoint(plain, r.mount);
       body.center = r.center;
       body.axis = r.axis.normalized();
       body.mass = r.mass;
@@ -457,44 +563,45 @@ Result compareCase(const Case& given, const Settings& settings) {
       body.in_mount_inertial = r.in_mount_inertial;
       m.bodies.push_back(body);
       if (floating && r.mount == dump.joints.front().name) ++trunk_rotors;
-      if (body.mount == 0) ++base_rotors;
-      if (r.in_mount_inertial || body.mount == 0) continue;
+      if (mount == 0) ++base_rotors;
+      if (r.in_mount_inertial || mount == 0) continue;
       const Eigen::Vector3d& z = body.axis;
       const Eigen::Matrix3d inertia = r.transverse_inertia * Eigen::Matrix3d::Identity() +
                                       (r.axial_inertia - r.transverse_inertia) * z * z.transpose();
-      m.rotors.inertias[body.mount] += pin::Inertia(r.mass, r.center, inertia);
+      m.rotors.inertias[mount] += pin::Inertia(r.mass, r.center, inertia);
       any_rigid_body = true;
     }
-    m.extended = geardyn_pinocchio::extendTree(plain, m.bodies);
+    // On the tree, v_ext = P_ext v_tree = P_ext P_tree v.
+    m.extended = geardyn_pinocchio::extendTree(m.tree, m.bodies);
+    m.extended.P = m.extended.P * m.tree_map.P;
     for (const RotorBody& body : m.bodies) {
       if (body.mount != 0) m.moving_bodies.push_back(body);
     }
-    m.moving = geardyn_pinocchio::extendTree(plain, m.moving_bodies);
+    m.moving = geardyn_pinocchio::extendTree(m.tree, m.moving_bodies);
+    m.moving.P = m.moving.P * m.tree_map.P;
 
-    const Transmissions transmissions = countTransmissions(plain, m.bodies);
+    const Transmissions transmissions = countTransmissions(m.tree, m.bodies);
 
-    // geardyn's usual model adds Γᵀ diag(I_m) Γ to B (Γ: the rows, rotors × nv, in
-    // geardyn's velocity order); its diagonal, Σ_r γ_rj² I_m,r (k_r² I_m for one gear on a
+    // geardyn's usual model adds Γᵀ diag(I_m) Γ to B (Γ: the rows, rotors × nv; built here
+    // on the tree, Γ = Γ_tree P_tree, so that an entry on a mimic joint counts on its
+    // source, times its scaling); its diagonal, Σ_r γ_rj² I_m,r (k_r² I_m for one gear on a
     // joint), is Pinocchio's armature, and what is off it (a differential's, or two
     // joints on one rotor's row) is added to the approximate reference by hand.
-    Eigen::MatrixXd Gamma = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(dump.rotors.size()), nv);
-    Eigen::VectorXd rotor_inertias(Gamma.rows());
+    Eigen::MatrixXd Gamma_tree = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(dump.rotors.size()), m.tree.nv);
+    Eigen::VectorXd rotor_inertias(Gamma_tree.rows());
     for (size_t k = 0; k < dump.rotors.size(); ++k) {
       const Rotor& r = dump.rotors[k];
       rotor_inertias[static_cast<Eigen::Index>(k)] = r.axial_inertia;
       for (const auto& [joint, ratio] : r.coupling) {
-        Gamma(static_cast<Eigen::Index>(k), dump.joints.at(static_cast<size_t>(joint - 1)).idx_v) += ratio;
+        Gamma_tree(static_cast<Eigen::Index>(k), m.tree.idx_vs[treeJoint(joint)]) += ratio;
       }
     }
+    const Eigen::MatrixXd Gamma = Gamma_tree * m.tree_map.P;  // in Pinocchio's velocity order
     const Eigen::MatrixXd reflected = Gamma.transpose() * rotor_inertias.asDiagonal() * Gamma;
-    const Eigen::VectorXd geardyn_armature = reflected.diagonal();
+    const Eigen::VectorXd geardyn_armature = toGeardynVelocity(map, reflected.diagonal());
+    Eigen::MatrixXd off_armature = reflected;  // in Pinocchio's velocity order
+    off_armature.diagonal().setZero();
     const int armature_count = static_cast<int>((geardyn_armature.array() != 0.0).count());
-    Eigen::MatrixXd off_armature = Eigen::MatrixXd::Zero(nv, nv);  // in Pinocchio's velocity order
-    for (int r = 0; r < nv; ++r) {
-      for (int k = 0; k < nv; ++k) {
-        if (r != k) off_armature(map.v[r], map.v[k]) = reflected(r, k);
-      }
-    }
     const bool armature_is_diagonal = (off_armature.array() == 0.0).all();
 
     m.armature = m.rotors;
@@ -524,7 +631,10 @@ Result compareCase(const Case& given, const Settings& settings) {
     }
 
     std::vector<pin::FrameIndex> frame_ids;
-    if (settings.frame_samples > 0) frame_ids = mapFrames(plain, dump);
+    if (settings.frame_samples > 0) {
+      frame_ids = mapFrames(plain, dump);
+      m.tree_frame_ids = mapFrames(m.tree, dump);
+    }
 
     pin::Data plain_data(plain), rotors_data(m.rotors), armature_data(m.armature), ext_data(m.extended.model);
     // `off_diagonal`: an inertia added to Pinocchio's (its M and rnea's M q̈), the
@@ -578,6 +688,18 @@ Result compareCase(const Case& given, const Settings& settings) {
       checks.add(label + " residual: rnea at geardyn's ddq vs tau", pinocchioRnea(toPinocchioVelocity(map, geardyn_ddq)),
                  tau_in_geardyn, true, std::max(1.0, norm_M * maxAbs(geardyn_ddq)));
     };
+    // geardyn's aba, where it takes the model (it may refuse mimic joints, and says so), and
+    // its forwardDynamics, where the dump gives it (models with mimic joints).
+    const auto compareForward = [&](const Sample& s, const std::string& key, const std::string& label,
+                                    const Eigen::MatrixXd& M, const Eigen::VectorXd& pinocchio_ddq,
+                                    const auto& pinocchioRnea) {
+      if (dump.aba_unsupported.empty() || s.count("aba_" + key)) {
+        compareAba("aba: " + label, M, entry(s, "aba_" + key, nv), pinocchio_ddq, pinocchioRnea);
+      }
+      if (s.count("fd_" + key)) {
+        compareAba("forwardDynamics: " + label, M, entry(s, "fd_" + key, nv), pinocchio_ddq, pinocchioRnea);
+      }
+    };
     for (size_t index = 0; index < dump.samples.size(); ++index) {
       const Sample& s = dump.samples[index];
       const Eigen::VectorXd q = toPinocchioConfiguration(plain, map, dump, entry(s, "q", nq));
@@ -603,15 +725,22 @@ Result compareCase(const Case& given, const Settings& settings) {
         if (off) M += *off;
         checks.add("massMatrix: " + std::string(ref.label), matrixEntry(s, "M_" + key, nv, nv),
                    toGeardynColumns(map, M, true));
-        // Pinocchio's aba knows its armature's diagonal only: M⁻¹ (τ − h) where there is more.
-        const Eigen::VectorXd ddq = off ? Eigen::VectorXd(M.ldlt().solve(tau_in - h)) : pin::aba(model, data, q, v, tau_in);
-        compareAba("aba: " + std::string(ref.label) + (off ? " M^-1 (tau - h)" : ""), M, entry(s, "aba_" + key, nv),
-                   toGeardynVelocity(map, ddq),
-                   [&](const Eigen::VectorXd& ddq_pinocchio) { return toGeardynVelocity(map, rnea(ddq_pinocchio)); });
+        // Pinocchio's aba knows its armature's diagonal only, and no mimic joint: M⁻¹ (τ − h)
+        // where there is more.
+        const bool solve = off || m.mimic;
+        const Eigen::VectorXd ddq = solve ? Eigen::VectorXd(M.ldlt().solve(tau_in - h)) : pin::aba(model, data, q, v, tau_in);
+        compareForward(s, key, std::string(ref.label) + (solve ? " M^-1 (tau - h)" : ""), M, toGeardynVelocity(map, ddq),
+                       [&](const Eigen::VectorXd& ddq_pinocchio) { return toGeardynVelocity(map, rnea(ddq_pinocchio)); });
+      }
+      if (settings.full) {
+        checks.add("gravity: rotors removed vs pinocchio computeGeneralizedGravity", entry(s, "g_norotor", nv),
+                   toGeardynVelocity(map, pin::computeGeneralizedGravity(plain, plain_data, q)));
+        checks.add("gravity: vs pinocchio computeGeneralizedGravity (+ rotor bodies)", entry(s, "g_rigid", nv),
+                   toGeardynVelocity(map, pin::computeGeneralizedGravity(m.rotors, rotors_data, q)));
       }
       // The complete model: the extended tree reduced by P.
       // (Plain vectors, not expressions: Pinocchio's precompiled instances take VectorXd.)
-      const Eigen::VectorXd q_ext = m.extended.configuration(plain, m.bodies, q);
+      const Eigen::VectorXd q_ext = m.extended.configuration(m.tree, m.bodies, m.tree_map.configuration(q, m.tree.nq));
       const Eigen::VectorXd v_ext = P * v, a_ext = P * a;
       const Eigen::VectorXd tau_complete = P.transpose() * pin::rnea(ext, ext_data, q_ext, v_ext, a_ext);
       checks.add("rnea: " + complete_label, entry(s, "tau_complete", nv), toGeardynVelocity(map, tau_complete));
@@ -628,12 +757,13 @@ Result compareCase(const Case& given, const Settings& settings) {
         checks.add("nonlinearEffects: " + complete_label, entry(s, "nle_complete", nv), toGeardynVelocity(map, h));
         checks.add("massMatrix: " + complete_label, matrixEntry(s, "M_complete", nv, nv), toGeardynColumns(map, M, true));
         const Eigen::VectorXd ddq = M.ldlt().solve(tau_in - h);
-        compareAba("aba: " + complete_label + " M^-1 (tau - h)", M, entry(s, "aba_complete", nv),
-                   toGeardynVelocity(map, ddq),
-                   [&](const Eigen::VectorXd& ddq_pinocchio) {
-                     const Eigen::VectorXd a_ddq = P * ddq_pinocchio;
-                     return toGeardynVelocity(map, P.transpose() * pin::rnea(ext, ext_data, q_ext, v_ext, a_ddq));
-                   });
+        compareForward(s, "complete", complete_label + " M^-1 (tau - h)", M, toGeardynVelocity(map, ddq),
+                       [&](const Eigen::VectorXd& ddq_pinocchio) {
+                         const Eigen::VectorXd a_ddq = P * ddq_pinocchio;
+                         return toGeardynVelocity(map, P.transpose() * pin::rnea(ext, ext_data, q_ext, v_ext, a_ddq));
+                       });
+        checks.add("gravity: vs pinocchio extended tree (P^T g_ext)", entry(s, "g_rigid", nv),
+                   toGeardynVelocity(map, P.transpose() * pin::computeGeneralizedGravity(ext, ext_data, q_ext)));
       }
       if (static_cast<int>(index) < settings.frame_samples) {
         compareKinematics(m, map, frame_ids, s, q, v, a, checks);
@@ -654,6 +784,21 @@ Result compareCase(const Case& given, const Settings& settings) {
     out << ", tolerance " << settings.tolerance << " relative to max(|pinocchio's|inf, 1); geardyn's side "
         << std::fixed << std::setprecision(2) << dump_seconds << " s\n";
     out << "  extended tree: " << ext.njoints - 1 << " joints, nv " << ext.nv << "\n";
+    if (mimic_joints > 0) {
+      out << "  " << mimic_joints << " mimic joints followed in both (pinocchio: buildModel with mimic = true, nv "
+          << plain.nv << "; its independent tree nv " << m.tree.nv << " for the extended tree and what its mimic "
+          << "joints do not support: aba, frameJacobianTimeVariation):";
+      for (const Joint& joint : dump.joints) {
+        if (joint.mimic_source.empty()) continue;
+        out << " " << joint.name << " = " << number(joint.multiplier) << " " << joint.mimic_source << " + "
+            << number(joint.offset) << ";";
+      }
+      out << "\n";
+    }
+    if (!dump.aba_unsupported.empty()) {
+      out << "  aba not compared: geardyn's aba refuses the model (" << dump.aba_unsupported
+          << "); forwardDynamics compared instead\n";
+    }
     if (transmissions.couple() || transmissions.belts) {
       out << "  coupling rows: " << transmissions.differentials << " rotors with several joints, " << transmissions.belts
           << " belts (a rotor two or more levels above its joint; " << transmissions.base_belts << " on the "
@@ -716,6 +861,10 @@ Result compareCase(const Case& given, const Settings& settings) {
       out << "  FAIL no rotor is mounted on the trunk (expected some)\n";
       ok = false;
     }
+    if (settings.expect_mimic >= 0 && mimic_joints != settings.expect_mimic) {
+      out << "  FAIL " << mimic_joints << " mimic joints, expected " << settings.expect_mimic << "\n";
+      ok = false;
+    }
     if (settings.expect_warnings >= 0 && static_cast<int>(dump.warnings.size()) != settings.expect_warnings) {
       out << "  FAIL geardyn warned " << dump.warnings.size() << " times, expected " << settings.expect_warnings << "\n";
       ok = false;
@@ -724,9 +873,11 @@ Result compareCase(const Case& given, const Settings& settings) {
     result.details = out.str();
 
     std::ostringstream line;
-    line << dump.joints.size() << " joints, nv " << nv << ", " << armature_count << " rotors, " << dump.warnings.size()
-         << " warnings, " << checks.list().size() << " checks; worst rel " << scientific(worst) << " (" << worst_label
-         << ")";
+    line << dump.joints.size() << " joints, nv " << nv << ", " << armature_count << " rotors, ";
+    if (mimic_joints > 0) line << mimic_joints << " mimic joints, ";
+    line << dump.warnings.size() << " warnings, " << checks.list().size() << " checks; worst rel " << scientific(worst)
+         << " (" << worst_label << ")";
+    result.mimic_joints = mimic_joints;
     result.summary = line.str();
     result.outcome = ok ? Outcome::Pass : Outcome::Fail;
     if (!ok) result.message = "geardyn differs from Pinocchio beyond the tolerance";
@@ -762,6 +913,7 @@ int runCorpus(const std::vector<Case>& cases, const std::string& root, const std
               const Settings& settings) {
   const auto start = std::chrono::steady_clock::now();
   int pinocchio_loads = 0, geardyn_loads = 0, passes = 0, with_srdf = 0, geardyn_loads_refused = 0;
+  int with_mimic = 0, mimic_joints = 0;
   std::vector<std::string> refused, failed;
   std::cout << std::left;
   for (const Case& c : cases) {
@@ -780,6 +932,8 @@ int runCorpus(const std::vector<Case>& cases, const std::string& root, const std
         ++geardyn_loads;
         ++passes;
         if (with_rotor_parameters) ++with_srdf;
+        if (r.mimic_joints > 0) ++with_mimic;
+        mimic_joints += r.mimic_joints;
         std::cout << "  ok    " << name << srdf << ": " << r.summary << "\n";
         break;
       case Outcome::Fail:
@@ -793,13 +947,16 @@ int runCorpus(const std::vector<Case>& cases, const std::string& root, const std
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "\n" << label << " (" << root << "): " << cases.size() << " URDF files"
             << (settings.floating_base ? ", each with a free-flyer root" : "")
-            << (settings.synthetic_rotors ? ", random rotors on every joint" : "") << "\n"
+            << (settings.synthetic_rotors ? ", random rotors on every joint" : "")
+            << (settings.mimic ? ", mimic joints followed (Pinocchio: buildModel with mimic = true)" : "") << "\n"
             << "  Pinocchio " << PINOCCHIO_VERSION << " loads " << pinocchio_loads << ", refuses " << refused.size();
   for (const std::string& name : refused) std::cout << " " << name;
   std::cout << "\n  geardyn loads " << geardyn_loads << " of the " << pinocchio_loads << " that Pinocchio loads ("
             << geardyn_loads_refused << " of the " << refused.size() << " it refuses)\n"
             << "  " << passes << " of " << pinocchio_loads << " pass (" << with_srdf
-            << " of them with the SRDF's rotor parameters), tolerance " << settings.tolerance << ", "
+            << " of them with the SRDF's rotor parameters";
+  if (settings.mimic) std::cout << ", " << with_mimic << " with mimic joints, " << mimic_joints << " in all";
+  std::cout << "), tolerance " << settings.tolerance << ", "
             << settings.samples << " random states each, " << std::fixed << std::setprecision(1) << seconds << " s\n";
   if (!failed.empty()) {
     std::cout << "  FAILED:";
@@ -808,6 +965,10 @@ int runCorpus(const std::vector<Case>& cases, const std::string& root, const std
   }
   if (cases.empty() || pinocchio_loads == 0) {
     std::cout << "  FAIL: no file to compare\n";
+    return 1;
+  }
+  if (settings.mimic && with_mimic == 0) {
+    std::cout << "  FAIL: --mimic, but no file with mimic joints passed\n";
     return 1;
   }
   return failed.empty() ? 0 : 1;
@@ -840,6 +1001,8 @@ int main(int argc, char** argv) {
     else if (arg == "--floating-base") settings.floating_base = true;
     else if (arg == "--synthetic-rotors") settings.synthetic_rotors = true;
     else if (arg == "--coupled-rotors") settings.coupled_rotors = true;
+    else if (arg == "--mimic") settings.mimic = true;
+    else if (arg == "--expect-mimic") settings.expect_mimic = std::stoi(value());
     else if (arg == "--full") settings.full = true;
     else if (arg == "--frames") settings.frame_samples = std::stoi(value());
     else if (arg == "--expect-coupling") settings.expect_coupling = true;
@@ -855,8 +1018,9 @@ int main(int argc, char** argv) {
   if (settings.dump.empty() || single.urdf.empty() == corpus.empty()) {
     std::cerr << "usage: geardyn-pinocchio-compare --dump <geardyn-pinocchio-dump> (--urdf <file> [--srdf <file>] | "
                  "--corpus <list> [--root DIR] [--label TEXT]) [--floating-base] [--synthetic-rotors] "
-                 "[--coupled-rotors] [--full] [--frames N] [--samples N] [--seed S] [--tolerance T] [--expect-coupling] "
-                 "[--expect-armature N] [--expect-warnings N] [--expect-trunk-rotors] [--expect-transmissions]\n";
+                 "[--coupled-rotors] [--mimic] [--full] [--frames N] [--samples N] [--seed S] [--tolerance T] "
+                 "[--expect-coupling] [--expect-armature N] [--expect-warnings N] [--expect-trunk-rotors] "
+                 "[--expect-transmissions] [--expect-mimic N]\n";
     return 2;
   }
 
@@ -872,7 +1036,8 @@ int main(int argc, char** argv) {
   std::cout << single.urdf << (single.srdf.empty() ? "" : " + " + single.srdf)
             << (settings.floating_base ? " (free-flyer root)" : "")
             << (settings.synthetic_rotors ? " (random rotors on every joint)" : "")
-            << (settings.coupled_rotors ? " (coupling rows added)" : "") << "\n";
+            << (settings.coupled_rotors ? " (coupling rows added)" : "")
+            << (settings.mimic ? " (mimic joints followed)" : "") << "\n";
   if (r.outcome == Outcome::PinocchioRefuses) {
     std::cout << "  FAIL Pinocchio refuses it: " << r.message << "\n";
     return 1;

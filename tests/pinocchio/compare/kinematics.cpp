@@ -39,7 +39,7 @@ void compareCentroidal(const Models& m, const Mapping& map, const Sample& s, con
   {
     const pin::Model& ext = m.moving.model;
     pin::Data ext_data(ext);
-    const Eigen::VectorXd q_ext = m.moving.configuration(model, m.moving_bodies, q);
+    const Eigen::VectorXd q_ext = m.moving.configuration(m.tree, m.moving_bodies, m.tree_map.configuration(q, m.tree.nq));
     const Eigen::VectorXd v_ext = m.moving.P * v;
     out.add("Complete centroidalMomentum vs extended tree", entry(s, "hg_complete", 6),
             pin::computeCentroidalMomentum(ext, ext_data, q_ext, v_ext).toVector());
@@ -51,10 +51,11 @@ void compareCentroidal(const Models& m, const Mapping& map, const Sample& s, con
 }
 
 // Every frame's placement, velocity, accelerations, Jacobian and its time variation, in
-// the three reference frames.
-void frames(const Mapping& map, const std::vector<pin::FrameIndex>& frame_ids, const Sample& s, const Eigen::VectorXd& q,
-            const Eigen::VectorXd& v, const Eigen::VectorXd& a, const pin::Model& model, pin::Data& data,
-            Comparisons& out) {
+// the three reference frames. With mimic joints, the time variation is Pinocchio's tree's,
+// dJ_tree P (P constant): its mimic model's differs (reported, not held to the tolerance).
+void frames(const Models& m, const Mapping& map, const std::vector<pin::FrameIndex>& frame_ids, const Sample& s,
+            const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a, const pin::Model& model,
+            pin::Data& data, Comparisons& out) {
   const Eigen::Index nv = model.nv;
   pin::forwardKinematics(model, data, q, v, a);
   pin::updateFramePlacements(model, data);
@@ -93,13 +94,24 @@ void frames(const Mapping& map, const std::vector<pin::FrameIndex>& frame_ids, c
     }
   }
   pin::computeJointJacobiansTimeVariation(model, data, q, v);
+  pin::Data tree_data(m.tree);
+  pin::Data::Matrix6x J_tree(6, m.tree.nv);
+  if (m.mimic) pin::computeJointJacobiansTimeVariation(m.tree, tree_data, m.tree_map.configuration(q, m.tree.nq), m.tree_map.P * v);
   for (size_t k = 0; k < frame_ids.size(); ++k) {
     const Eigen::MatrixXd fdJ = matrixEntry(s, "fdJ " + std::to_string(k), 18, nv);
     for (int r = 0; r < 3; ++r) {
       J.setZero();
       pin::getFrameJacobianTimeVariation(model, data, frame_ids[k], kFrames[r], J);
-      out.add(std::string("frameJacobianTimeVariation ") + kFrameNames[r], fdJ.middleRows(6 * r, 6),
-              toGeardynColumns(map, J));
+      const std::string label = std::string("frameJacobianTimeVariation ") + kFrameNames[r];
+      if (!m.mimic) {
+        out.add(label, fdJ.middleRows(6 * r, 6), toGeardynColumns(map, J));
+        continue;
+      }
+      out.add(label + " vs pinocchio's mimic model (unsupported there)", fdJ.middleRows(6 * r, 6),
+              toGeardynColumns(map, J), false);
+      J_tree.setZero();
+      pin::getFrameJacobianTimeVariation(m.tree, tree_data, m.tree_frame_ids.at(k), kFrames[r], J_tree);
+      out.add(label + " vs pinocchio's tree dJ P", fdJ.middleRows(6 * r, 6), toGeardynColumns(map, J_tree * m.tree_map.P));
     }
   }
 }
@@ -114,7 +126,7 @@ void compareKinematics(const Models& m, const Mapping& map, const std::vector<pi
   // geardyn has no centre of mass for massless moving links (it throws; Pinocchio's is
   // NaN): the dump leaves the centroidal lines out then.
   if (s.count("com")) compareCentroidal(m, map, s, q, v, a, model, data, out);
-  frames(map, frame_ids, s, q, v, a, model, data, out);
+  frames(m, map, frame_ids, s, q, v, a, model, data, out);
 }
 
 }  // namespace geardyn_pinocchio
