@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""Writes the sample trajectories examples/data/elbow.csv, puma560.csv and wam7.csv.
+"""Writes the sample trajectories examples/data/elbow.csv, puma560.csv, wam7.csv and
+panda_fingers.csv.
 
 Each joint follows q_i(t) = c_i + A_i sin(w_i t + phi_i), with the analytic derivatives
 dq_i = A_i w_i cos(w_i t + phi_i) and ddq_i = -A_i w_i^2 sin(w_i t + phi_i), sampled at
 t = k / 100 s, k = 0..200 (2 s at 100 Hz). Columns: t, then q:<joint> for every moving
-joint, then dq:<joint>, then ddq:<joint>, joints in the URDF's order. Numbers are written
-with repr(float) (shortest round-trip form, at most 17 significant digits; -0.0 is
-written as 0.0).
+joint but the mimic joints (which follow their source), then dq:<joint>, then ddq:<joint>,
+joints in the URDF's order. Numbers are written with repr(float) (shortest round-trip form,
+at most 17 significant digits; -0.0 is written as 0.0).
 
 The script checks every sample against the position and velocity limits read from the
 URDF in ../models and exits non-zero if one is violated. Python 3 standard library only.
@@ -47,6 +48,17 @@ TRAJECTORIES = {
         ("joint5", -1.5, 1.2, 3.0, 2.0),
         ("joint6", 0.0, 1.0, 3.5, -0.5),
         ("joint7", 0.0, 1.5, 4.0, 0.3),
+    ],
+    # The mimic finger panda_finger_joint2 follows panda_finger_joint1: no columns.
+    "panda_fingers": [
+        ("panda_joint1", 0.0, 0.8, 2.0, 0.0),
+        ("panda_joint2", 0.3, 0.6, 2.5, 0.4),
+        ("panda_joint3", 0.0, 0.8, 2.2, 1.1),
+        ("panda_joint4", -1.8, 0.7, 2.8, 0.7),
+        ("panda_joint5", 0.0, 0.8, 3.0, 2.0),
+        ("panda_joint6", 1.6, 0.8, 3.0, -0.5),
+        ("panda_joint7", 0.0, 1.0, 2.5, 0.3),
+        ("panda_finger_joint1", 0.02, 0.015, 4.0, 0.0),
     ],
 }
 

@@ -5,12 +5,13 @@ import xml.etree.ElementTree as ET
 
 
 def moving_joints(urdf_path):
-    """Names and limits (lower, upper, velocity) of the moving joints, in document order;
+    """Names and limits (lower, upper, velocity) of the moving joints that have coordinates
+    of their own, in document order (a <mimic> joint follows its source and has no column);
     a limit the URDF leaves out is infinite."""
     joints = []
     for joint in ET.parse(urdf_path).getroot().iter("joint"):
-        if joint.get("type") == "fixed" or joint.find("parent") is None:
-            continue  # fixed joints; <joint name=...> references inside <transmission>
+        if joint.get("type") == "fixed" or joint.find("parent") is None or joint.find("mimic") is not None:
+            continue  # fixed and mimic joints; <joint name=...> references inside <transmission>
         limit = joint.find("limit")
         get = (lambda key, default: default) if limit is None else limit.get
         joints.append((joint.get("name"), float(get("lower", "-inf")), float(get("upper", "inf")),

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -711,6 +712,112 @@ TEST_F(Cli, MimicJointsFollowAndTheirColumnsAreIgnored) {
             std::string::npos)
       << torques.err;
   EXPECT_EQ(torques.out.find("j3"), std::string::npos) << torques.out;
+}
+
+// The bundled Panda with its fingers (docs/models.md): panda_finger_joint2 follows
+// panda_finger_joint1 (<mimic joint="panda_finger_joint1"/>: multiplier 1, offset 0).
+TEST_F(Cli, BundledPandaFingersInfoListsTheMimicJointAndItsSource) {
+  const Outcome info = run({"info", modelPath("panda_fingers")});
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_EQ(info.err, "") << "no warning: the mimic finger follows its source";
+  EXPECT_NE(info.out.find("9 moving joints"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("Mimic joint 'panda_finger_joint2' follows 'panda_finger_joint1': q = 1 "
+                          "q_panda_finger_joint1 + 0 (no columns of its own)"),
+            std::string::npos)
+      << info.out;
+  // The comparison of the usual and the complete model has a row per coordinate: none for
+  // the mimic finger.
+  const std::size_t comparison = info.out.find("max|tau_complete");
+  ASSERT_NE(comparison, std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("panda_finger_joint1", comparison), std::string::npos);
+  EXPECT_EQ(info.out.find("panda_finger_joint2", comparison), std::string::npos) << info.out.substr(comparison);
+
+  const Outcome states = run({"template", modelPath("panda_fingers")});
+  ASSERT_EQ(states.status, 0) << states.err;
+  EXPECT_EQ(states.out.find("panda_finger_joint2"), std::string::npos) << states.out;
+  EXPECT_NE(states.out.find("q:panda_finger_joint1"), std::string::npos) << states.out;
+}
+
+// `geardyn torques` on the bundled trajectory: one column per independent coordinate (8,
+// the mimic finger has none), and tau = P^T tau_tree by virtual work, where tau_tree is
+// rnea on the same file loaded with its mimic finger as an independent joint
+// (--mimic independent's model) at q_finger2 = q_finger1, and P^T adds the mimic finger's
+// torque to its source's (times the multiplier, 1).
+TEST_F(Cli, BundledPandaFingersTorquesAreTheIndependentJointsByVirtualWork) {
+  const std::string model_path = modelPath("panda_fingers"), states = trajectoryPath("panda_fingers");
+  geardyn::urdf::LoadOptions independent;
+  independent.mimic_joints = geardyn::urdf::LoadOptions::MimicJoints::Independent;
+  geardyn::urdf::LoadReport report;
+  const geardyn::Model<double> tree = geardyn::urdf::loadFile(model_path, independent, &report);
+  ASSERT_FALSE(tree.hasMimicJoints());
+  ASSERT_EQ(tree.nv(), 9);
+  const Strings arm{"panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4",
+                    "panda_joint5", "panda_joint6", "panda_joint7", "panda_finger_joint1"};
+  const std::vector<int> arm_joints = tree.jointIndices(arm);
+  const int mimic = tree.jointIndices({"panda_finger_joint2"})[0];
+
+  const std::vector<Strings> input = splitCsv(readFile(states));
+  ASSERT_GT(input.size(), 100u);
+  const auto column = [&input](const std::string& name) {
+    const auto at = std::find(input[0].begin(), input[0].end(), name);
+    EXPECT_NE(at, input[0].end()) << name;
+    return static_cast<std::size_t>(at - input[0].begin());
+  };
+  Strings expected_header{"t"};
+  for (const std::string& name : arm) expected_header.push_back("tau:" + name);
+
+  for (const auto& [name, mode] : std::vector<std::pair<std::string, RotorModel>>{
+           {"complete", RotorModel::Complete}, {"rigid", RotorModel::Rigid}}) {
+    SCOPED_TRACE("--model " + name);
+    const Outcome result = run({"torques", "--model", name, model_path, states});
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_EQ(result.err, "") << "the trajectory is within the limits and has no column for the mimic finger";
+    const std::vector<Strings> got = splitCsv(result.out);
+    ASSERT_EQ(got.size(), input.size());
+    ASSERT_EQ(got[0], expected_header) << "one column per independent coordinate, none for the mimic finger";
+
+    geardyn::Data<double> data(tree);
+    Eigen::VectorXd q(9), dq(9), ddq(9);
+    double worst = 0;
+    for (std::size_t r = 1; r < input.size(); ++r) {
+      for (std::size_t k = 0; k < arm.size(); ++k) {
+        const int v = tree.coordinates(arm_joints[k]).idx_v;
+        q[v] = toDouble(input[r].at(column("q:" + arm[k])));
+        dq[v] = toDouble(input[r].at(column("dq:" + arm[k])));
+        ddq[v] = toDouble(input[r].at(column("ddq:" + arm[k])));
+      }
+      // q_finger2 = 1 q_finger1 + 0, and so its rates.
+      const int source = tree.coordinates(arm_joints.back()).idx_v, follower = tree.coordinates(mimic).idx_v;
+      q[follower] = q[source];
+      dq[follower] = dq[source];
+      ddq[follower] = ddq[source];
+      const Eigen::VectorXd& tau_tree = geardyn::rnea(tree, data, q, dq, ddq, mode);
+      ASSERT_EQ(got[r].size(), expected_header.size()) << "row " << r;
+      EXPECT_EQ(got[r][0], input[r][0]);
+      for (std::size_t k = 0; k < arm.size(); ++k) {
+        double expected = tau_tree[tree.coordinates(arm_joints[k]).idx_v];
+        if (k + 1 == arm.size()) expected += tau_tree[follower];
+        const double error = std::abs(toDouble(got[r][k + 1]) - expected) / std::max(1.0, std::abs(expected));
+        worst = std::max(worst, error);
+        EXPECT_LE(error, 1e-12) << "row " << r << ", " << arm[k] << ": " << got[r][k + 1] << " vs P^T tau_tree "
+                                << expected;
+      }
+    }
+    EXPECT_LE(worst, 1e-12);
+  }
+
+  // A column for the mimic finger is ignored, with a warning: the same torques.
+  std::string with_mimic;
+  for (std::size_t r = 0; r < input.size(); ++r) {
+    with_mimic += joined(input[r]) + "," + (r == 0 ? "q:panda_finger_joint2" : "0.5") + "\n";
+  }
+  const Outcome ignored = run({"torques", model_path, file("with_mimic.csv", with_mimic)});
+  ASSERT_EQ(ignored.status, 0) << ignored.err;
+  EXPECT_NE(ignored.err.find("column 'q:panda_finger_joint2' is ignored: joint 'panda_finger_joint2' is a mimic joint "
+                             "of 'panda_finger_joint1' and follows it"),
+            std::string::npos)
+      << ignored.err;
+  EXPECT_EQ(ignored.out, run({"torques", model_path, states}).out);
 }
 
 

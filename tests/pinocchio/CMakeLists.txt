@@ -69,7 +69,8 @@
 # fingers (1) and Baxter (2) with --full --frames 3; the Panda with random rotors and
 # coupling rows (--synthetic-rotors --coupled-rotors: rotors on the mimic finger too, rows
 # with an entry on it, which both re-express on its source times the multiplier); the PR2
-# (10 mimic joints) on a free-flyer with random rotors.
+# (10 mimic joints) on a free-flyer with random rotors; and the bundled Panda with its
+# fingers (examples/models/panda_fingers.urdf) with its own rotors.
 #
 # pinocchio_corpus_floating: the same files with a free-flyer root in both
 # (LoadOptions::floating_base; buildModel(path, JointModelFreeFlyer(), model)) and random
@@ -463,11 +464,22 @@ foreach(urdf IN LISTS models)
   elseif(stem STREQUAL "mini_cheetah")
     # Fixed here (the trunk is link 0); pinocchio_floating.mini_cheetah floats it.
     set(extra --expect-coupling --expect-armature 12 --expect-warnings 4)
+  elseif(stem STREQUAL "panda_fingers")
+    # Its mimic finger loads as an independent joint here, with a warning;
+    # pinocchio_mimic.panda_fingers follows it.
+    set(extra --expect-coupling --expect-armature 7 --expect-warnings 1)
   endif()
   add_test(NAME pinocchio_crosscheck.${stem}
     COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>" --urdf "${urdf}" --full --frames 3 ${extra})
   set_tests_properties(pinocchio_crosscheck.${stem} PROPERTIES TIMEOUT 120 LABELS pinocchio)
 endforeach()
+
+# The bundled Panda with its fingers, the mimic finger followed in both (see the header).
+add_test(NAME pinocchio_mimic.panda_fingers
+  COMMAND "${compare_exe}" --dump "$<TARGET_FILE:geardyn-pinocchio-dump>"
+    --urdf "${PROJECT_SOURCE_DIR}/examples/models/panda_fingers.urdf" --mimic --full --frames 3
+    --expect-mimic 1 --expect-coupling --expect-armature 7 --expect-warnings 0)
+set_tests_properties(pinocchio_mimic.panda_fingers PROPERTIES TIMEOUT 120 LABELS pinocchio)
 
 # The bundled Mini Cheetah on a free-flyer, with its own rotors (the ab/ad rotors on the
 # trunk, the other ones on moving links; its four thigh inertias are not realisable:
