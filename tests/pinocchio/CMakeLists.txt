@@ -54,9 +54,9 @@
 # independent (mimic = false, the "tree"), reduced by P from each JointModelMimic's scaling
 # (and q_tree from its offset): the extended tree of the complete model, aba (pinocchio::aba
 # refuses mimic joints; M^-1 (tau - h) instead) and frameJacobianTimeVariation (its mimic
-# model's differs from dJ_tree P in LOCAL: reported, not held to the tolerance). geardyn's
-# aba refuses mimic joints for now: the dump says so once, aba is then not compared, and
-# forwardDynamics is, on every model with mimic joints. The mimic relations (source,
+# model's differs from dJ_tree P in LOCAL: reported, not held to the tolerance). On a model
+# with mimic joints geardyn's aba and forwardDynamics are both compared (were aba to refuse
+# one, the dump says so once and only forwardDynamics is). The mimic relations (source,
 # multiplier, offset) must be the same in both. Pinocchio refuses three files more than
 # without mimic joints (romeo.urdf, talos_full_v2.urdf, talos_full_v2_box.urdf): it adds
 # joints depth first, a link's children by name, and needs a mimicked joint before its
