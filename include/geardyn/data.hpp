@@ -85,7 +85,10 @@ template <class Scalar> struct Data {
   /// ṗ_i: velocity of the origin of frame i (kineticEnergy).
   std::vector<Vector3<Scalar>> velocity;
   /// θ̇ = Γ q̇ and θ̈ = Γ q̈: each rotor's rate and acceleration relative to its mount, in
-  /// the order of Model::rotorRecords() (detail::rotorRates; every algorithm with rotors).
+  /// the order of Model::rotorRecords(), scratch of the call that wrote them. rnea, its parts
+  /// and the regressor write only the general rotors' (Model::generalRotors(); the paper's
+  /// rotors' are k q̇, k q̈, computed where they are needed); coriolisMatrix, aba, the
+  /// kinetic energy and the centroidal momentum write every rotor's θ̇ (detail::rotorRates).
   VectorX<Scalar> rotor_rate, rotor_acceleration;
   // ---- end ----
 

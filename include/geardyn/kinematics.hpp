@@ -172,7 +172,8 @@ void forEachAncestorRun(const std::vector<JointRecord<Scalar>>& joints, int link
 
 /// θ̇ = Γ v (or θ̈ = Γ q̈): every rotor's rate relative to its mount from its coupling row,
 /// θ̇_r = Σ_j γ_rj v_j, in the order of Model::rotorRecords() (docs/transmissions.md).
-/// One pass over the rows, computed once per call and read by every algorithm.
+/// One pass over the rows, once per call (rnea and the regressor, which need θ̈ too, take
+/// generalRotorRates instead).
 template <class Scalar, class V>
 GEARDYN_INLINE void rotorRates(const Model<Scalar>& model, const Eigen::MatrixBase<V>& v, VectorX<Scalar>& rates) {
   const auto& rotors = model.rotorRecords();
@@ -185,14 +186,16 @@ GEARDYN_INLINE void rotorRates(const Model<Scalar>& model, const Eigen::MatrixBa
   }
 }
 
-/// θ̇ = Γ q̇ and θ̈ = Γ q̈ together, into data.rotor_rate and data.rotor_acceleration (as
-/// rotorRates, in one pass).
+/// θ̇_r = γ_r · q̇ and θ̈_r = γ_r · q̈ of the rotors on the general path
+/// (Model::generalRotors()), into data.rotor_rate and data.rotor_acceleration: one pass over
+/// their rows (callers skip the call when there are none). The other rotors' rates are
+/// k q̇_j, k q̈_j, which spinRates computes where they are needed.
 template <class Scalar, class V, class A>
-GEARDYN_INLINE void rotorRates(const Model<Scalar>& model, const Eigen::MatrixBase<V>& dq,
-                               const Eigen::MatrixBase<A>& ddq, Data<Scalar>& data) {
+GEARDYN_NOINLINE void generalRotorRates(const Model<Scalar>& model, const Eigen::MatrixBase<V>& dq,
+                                        const Eigen::MatrixBase<A>& ddq, Data<Scalar>& data) {
   const auto& rotors = model.rotorRecords();
   const auto& entries = model.couplingEntries();
-  for (int r = 0; r < static_cast<int>(rotors.size()); ++r) {
+  for (const int r : model.generalRotors()) {
     const RotorRecord<Scalar>& rotor = rotors[r];
     Scalar rate = rotor.gear_ratio * dq[rotor.idx_v], acceleration = rotor.gear_ratio * ddq[rotor.idx_v];
     for (int e = rotor.entries_begin + 1; e < rotor.entries_end; ++e) {
@@ -202,6 +205,20 @@ GEARDYN_INLINE void rotorRates(const Model<Scalar>& model, const Eigen::MatrixBa
     data.rotor_rate[r] = rate;
     data.rotor_acceleration[r] = acceleration;
   }
+}
+
+/// A rotor's rate θ̇_r and acceleration θ̈_r relative to its mount.
+template <class Scalar> struct SpinRates {
+  Scalar rate, acceleration;
+};
+
+/// θ̇_r, θ̈_r of rotor r = rotorRecords()[r]: k q̇_j, k q̈_j of its one entry for the paper's
+/// rotor (eq 1; RotorRecord::general false), else what generalRotorRates wrote.
+template <class Scalar, class V, class A>
+GEARDYN_INLINE SpinRates<Scalar> spinRates(const RotorRecord<Scalar>& rotor, int r, const Eigen::MatrixBase<V>& dq,
+                                           const Eigen::MatrixBase<A>& ddq, const Data<Scalar>& data) {
+  if (rotor.general) return {data.rotor_rate[r], data.rotor_acceleration[r]};
+  return {rotor.gear_ratio * dq[rotor.idx_v], rotor.gear_ratio * ddq[rotor.idx_v]};
 }
 
 /// With mimic joints (Model::tree): q_tree = P q + c into data.tree_q.

@@ -67,6 +67,13 @@ template <class Scalar> struct RotorRecord {
   /// Whether the first entry rides on its joint's own terms (JointRecord::rotor); every
   /// other entry, and every entry of a rotor that does not ride, is added on its own.
   bool rides = false;
+  /// Whether rnea and the regressor take it on the general path (Model::generalRotors()): a
+  /// row of several entries, or a first entry that does not ride. Its θ̇_r, θ̈_r then come
+  /// from one pass over the rows (detail::generalRotorRates) and rnea adds its torque along
+  /// the row after the backward recursion. Else it is the paper's rotor, one entry k on the
+  /// joint it rides: k q̇, k q̈ where they are needed (eqs 1, 45), its torque at that joint
+  /// in the backward recursion (eq 39), as before coupling rows.
+  bool general = true;
   int parameter = 0;                  ///< the index of its I_m in π
   int index = 0;                      ///< its position in Model::rotors()
 };
@@ -252,6 +259,8 @@ template <class Scalar> class Model {
   const std::vector<detail::TreeCoordinate<Scalar>>& treeVelocityMap() const { return tree_v_map_; }
   /// Every rotor's coupling row, rotor by rotor (RotorRecord::entries_begin..entries_end).
   const std::vector<detail::CouplingEntry<Scalar>>& couplingEntries() const { return coupling_entries_; }
+  /// The rotorRecords() on the general path (RotorRecord::general), ascending.
+  const std::vector<int>& generalRotors() const { return general_rotors_; }
 
   /// Gravity acceleration g_0 in the world frame, the frame of link 0 (default 9.81 m/s²
   /// along −z).
@@ -287,8 +296,8 @@ template <class Scalar> class Model {
 
   Model() = default;
 
-  // Fills the coordinates, records_ and rotor_records_ from the description and the
-  // augmented links.
+  // Fills the coordinates, records_, rotor_records_ and general_rotors_ from the description
+  // and the augmented links.
   void pack() {
     const int n = jointCount();
     nq_ = nv_ = 0;
@@ -334,6 +343,12 @@ template <class Scalar> class Model {
       record.body.mass = augmented_[i].mass;
       record.body.first_moment = augmented_[i].first_moment;
       record.body.rotational = augmented_[i].inertia_origin;
+    }
+    general_rotors_.clear();
+    for (int r = 0; r < static_cast<int>(rotor_records_.size()); ++r) {
+      detail::RotorRecord<Scalar>& spin = rotor_records_[r];
+      spin.general = !spin.rides || spin.entries_end - spin.entries_begin > 1;
+      if (spin.general) general_rotors_.push_back(r);
     }
   }
 
@@ -403,6 +418,7 @@ template <class Scalar> class Model {
     records_ = tree.records_;
     rotor_records_ = tree.rotor_records_;
     coupling_entries_ = tree.coupling_entries_;
+    general_rotors_ = tree.general_rotors_;
     unbooked_rotors_ = tree.unbooked_rotors_;
   }
 
@@ -443,6 +459,7 @@ template <class Scalar> class Model {
   std::vector<detail::JointRecord<Scalar>> records_;
   std::vector<detail::RotorRecord<Scalar>> rotor_records_;
   std::vector<detail::CouplingEntry<Scalar>> coupling_entries_;
+  std::vector<int> general_rotors_;
   int nq_ = 0, nv_ = 0, unbooked_rotors_ = 0;
   // With mimic joints: the tree (every joint independent) and the maps onto it.
   std::shared_ptr<const Model> tree_;

@@ -152,8 +152,8 @@ const MatrixX<Scalar>& regressor(const Model<Scalar>& model, Data<Scalar>& data,
   Y.setZero();
 
   detail::placeLinks(model, data, q, detail::kSubspaces);  // frame i and S_i in the world
-  if (rotor_model != RotorModel::Rigid) {
-    detail::rotorRates(model, dq, ddq, data);
+  if (rotor_model != RotorModel::Rigid && !model.generalRotors().empty()) {
+    detail::generalRotorRates(model, dq, ddq, data);
   }
   data.omega[0].setZero();
   data.domega[0].setZero();
@@ -211,8 +211,9 @@ const MatrixX<Scalar>& regressor(const Model<Scalar>& model, Data<Scalar>& data,
     // S_c,ωᵀ times it (zero for the columns that do not turn).
     for (int r = joint.carried_begin; rotor_model == RotorModel::Complete && r < joint.carried_end; ++r) {
       const detail::RotorRecord<Scalar>& rotor = rotors[r];
-      const Vector3<Scalar> moment = world.rotation * (data.rotor_acceleration[r] * rotor.axis +
-                                                       data.rotor_rate[r] * omega.cross(rotor.axis));
+      const detail::SpinRates<Scalar> spin = detail::spinRates(rotor, r, dq, ddq, data);
+      const Vector3<Scalar> moment =
+          world.rotation * (spin.acceleration * rotor.axis + spin.rate * omega.cross(rotor.axis));
       auto column = Y.col(rotor.parameter);
       detail::forEachAncestorRun(joints, i, [&](int begin, int length) {
         for (int c = begin; c < begin + length; ++c) column[c] += S.col(c).template tail<3>().dot(moment);
@@ -226,7 +227,7 @@ const MatrixX<Scalar>& regressor(const Model<Scalar>& model, Data<Scalar>& data,
   const auto& entries = model.couplingEntries();
   for (int r = 0; r < static_cast<int>(rotors.size()); ++r) {
     const detail::RotorRecord<Scalar>& rotor = rotors[r];
-    Scalar own = data.rotor_acceleration[r];
+    Scalar own = detail::spinRates(rotor, r, dq, ddq, data).acceleration;
     if (rotor_model == RotorModel::Complete) own += rotor.axis.dot(data.domega[rotor.mount]);
     for (int e = rotor.entries_begin; e < rotor.entries_end; ++e) Y(entries[e].idx_v, rotor.parameter) += entries[e].ratio * own;
   }

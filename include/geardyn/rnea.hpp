@@ -51,22 +51,41 @@ void propagateMotion(const JointRecord<Scalar>& joint, Data<Scalar>& data, int i
   }
 }
 
-/// τ += Γᵀ t: each rotor's torque about its own axis, t_r = I_m,r ω̇_m,rᵀ z_m,r (the rotor
-/// term of eq 39), reaches each joint j of its row as γ_rj t_r (docs/transmissions.md). By
-/// (45), z_m,rᵀ ω̇_m,r = θ̈_r + z_m,rᵀ ω̇_M in the complete model (θ̇_r ω_M × z_m,r is
-/// orthogonal to z_m,r), M the mount; the usual model keeps t_r = I_m,r θ̈_r. Reads
-/// data.rotor_acceleration and, Complete, data.domega.
+/// The rotors on the general path (Model::generalRotors(): rows of several entries, and
+/// rotors whose first entry does not ride), once the forward recursion has reached every
+/// link: θ̇_r = γ_r · q̇ and θ̈_r = γ_r · q̈ into data.rotor_rate and data.rotor_acceleration,
+/// and in the complete model each one's spin on its mount M, the last two terms of (38) with
+/// θ̈_r, θ̇_r for k_r q̈, k_r q̇: μ_M += I_m,r θ̈_r z_m,r + I_m,r θ̇_r ω_M × z_m,r.
+template <class Scalar, class V, class A>
+GEARDYN_NOINLINE void addGeneralRotorSpins(const Model<Scalar>& model, Data<Scalar>& data,
+                                           const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<A>& ddq,
+                                           RotorModel rotor_model) {
+  generalRotorRates(model, dq, ddq, data);
+  if (rotor_model != RotorModel::Complete) return;
+  const auto& rotors = model.rotorRecords();
+  for (const int r : model.generalRotors()) {
+    const RotorRecord<Scalar>& rotor = rotors[r];
+    data.mu[rotor.mount] += rotor.axial_inertia * (data.rotor_acceleration[r] * rotor.axis +
+                                                   data.rotor_rate[r] * data.omega[rotor.mount].cross(rotor.axis));
+  }
+}
+
+/// τ += Γᵀ t over the rotors on the general path, once the backward recursion is done: each
+/// one's torque about its own axis, t_r = I_m,r ω̇_m,rᵀ z_m,r (the rotor term of eq 39),
+/// reaches each joint j of its row as γ_rj t_r (docs/transmissions.md). By (45),
+/// z_m,rᵀ ω̇_m,r = θ̈_r + z_m,rᵀ ω̇_M in the complete model (θ̇_r ω_M × z_m,r is orthogonal to
+/// z_m,r), M the mount; the usual model keeps t_r = I_m,r θ̈_r.
 template <class Scalar>
-void addRotorTorques(const Model<Scalar>& model, const Data<Scalar>& data, RotorModel rotor_model, VectorX<Scalar>& tau) {
+GEARDYN_NOINLINE void addGeneralRotorTorques(const Model<Scalar>& model, const Data<Scalar>& data,
+                                             RotorModel rotor_model, VectorX<Scalar>& tau) {
   const auto& rotors = model.rotorRecords();
   const auto& entries = model.couplingEntries();
-  for (int r = 0; r < static_cast<int>(rotors.size()); ++r) {
+  for (const int r : model.generalRotors()) {
     const RotorRecord<Scalar>& rotor = rotors[r];
     Scalar spin_acceleration = data.rotor_acceleration[r];
     if (rotor_model == RotorModel::Complete) spin_acceleration += rotor.axis.dot(data.domega[rotor.mount]);
     const Scalar torque = rotor.axial_inertia * spin_acceleration;
-    tau[rotor.idx_v] += rotor.gear_ratio * torque;
-    for (int e = rotor.entries_begin + 1; e < rotor.entries_end; ++e) tau[entries[e].idx_v] += entries[e].ratio * torque;
+    for (int e = rotor.entries_begin; e < rotor.entries_end; ++e) tau[entries[e].idx_v] += entries[e].ratio * torque;
   }
 }
 
@@ -88,10 +107,8 @@ const VectorX<Scalar>& newtonEuler(const Model<Scalar>& model, Data<Scalar>& dat
   const auto& joints = model.jointRecords();
   const auto& rotors = model.rotorRecords();
   const bool spinning = kMoving && rotor_model != RotorModel::Rigid;
+  const bool general = spinning && !model.generalRotors().empty();
   placeLinks(model, data, q, kLocal);
-  if (spinning) {
-    rotorRates(model, dq, ddq, data);
-  }
 
   // Initial conditions: the base at rest, gravity entering as its acceleration p̈_0 − g_0.
   data.omega[0].setZero();
@@ -125,12 +142,14 @@ const VectorX<Scalar>& newtonEuler(const Model<Scalar>& model, Data<Scalar>& dat
       data.f[i] = joint.body.mass * ddp + domega.cross(h) + omega.cross(omega.cross(h));
       data.mu[i] = I * domega + omega.cross(I * omega) + h.cross(ddp);
       if (rotor_model == RotorModel::Complete) {
-        // The spin of each rotor r carried by link i, the last two terms of (38) with θ̈_r,
-        // θ̇_r for k_r q̈, k_r q̇: I_m,r θ̈_r z_m,r + I_m,r θ̇_r ω_i × z_m,r.
+        // The spin of each of the paper's rotors j carried by link i, the last two terms of
+        // (38): k_r,j q̈_j I_m,j z_m,j + k_r,j q̇_j I_m,j ω_i × z_m,j (addGeneralRotorSpins adds
+        // the others').
         for (int r = joint.carried_begin; r < joint.carried_end; ++r) {
           const RotorRecord<Scalar>& rotor = rotors[r];
-          data.mu[i] += rotor.axial_inertia *
-                        (data.rotor_acceleration[r] * rotor.axis + data.rotor_rate[r] * omega.cross(rotor.axis));
+          if (rotor.general) continue;
+          data.mu[i] +=
+              rotor.spin_inertia * (ddq[rotor.idx_v] * rotor.axis + dq[rotor.idx_v] * omega.cross(rotor.axis));
         }
       }
     }
@@ -140,15 +159,29 @@ const VectorX<Scalar>& newtonEuler(const Model<Scalar>& model, Data<Scalar>& dat
     }
   }
 
+  if (general) addGeneralRotorSpins(model, data, dq, ddq, rotor_model);
+
   // Backward recursion, i = n..1: children's wrenches have been added to f_i, μ_i (35, 38);
-  // project on the joint's motion (39).
+  // project on the joint's motion and add the inertial torque of the paper's rotor riding
+  // on joint i (39).
   for (int i = n; i >= 1; --i) {
     const JointRecord<Scalar>& joint = joints[i];
     if (joint.type == JointType::FreeFlyer) {
       tau.template segment<3>(joint.idx_v) = data.f[i];      // the whole wrench on the trunk
       tau.template segment<3>(joint.idx_v + 3) = data.mu[i];
     } else {
-      tau[joint.idx_v] = joint.type == JointType::Revolute ? data.mu[i].dot(joint.axis) : data.f[i].dot(joint.axis);
+      Scalar torque = joint.type == JointType::Revolute ? data.mu[i].dot(joint.axis) : data.f[i].dot(joint.axis);
+      if (spinning && joint.rotor >= 0 && !rotors[joint.rotor].general) {
+        // Section 4's usual model keeps only k_r,i² I_m,i q̈_i, on the diagonal of B. The
+        // complete one has k_r,i I_m,i ω̇_m,iᵀ z_m,i, where by (45) z_m,iᵀ ω̇_m,i = z_m,iᵀ ω̇_M
+        // + k_r,i q̈_i (the term k_r,i q̇_i ω_M × z_m,i is orthogonal to z_m,i); M is the mount.
+        const RotorRecord<Scalar>& rotor = rotors[joint.rotor];
+        torque += rotor.reflected_inertia * ddq[joint.idx_v];
+        if (rotor_model == RotorModel::Complete) {
+          torque += rotor.spin_inertia * rotor.axis.dot(data.domega[rotor.mount]);
+        }
+      }
+      tau[joint.idx_v] = torque;
     }
 
     if (joint.parent > 0) {
@@ -157,9 +190,23 @@ const VectorX<Scalar>& newtonEuler(const Model<Scalar>& model, Data<Scalar>& dat
       data.mu[joint.parent] += data.rotation[i] * data.mu[i] + data.translation[i].cross(f_in_parent);
     }
   }
-  // The rotors' own torques about their axes (39), along their rows.
-  if (spinning) addRotorTorques(model, data, rotor_model, tau);
+  if (general) addGeneralRotorTorques(model, data, rotor_model, tau);
   return tau;
+}
+
+/// With mimic joints: the recursion on Model::tree() from q_tree = P q + c, q̇_tree = P q̇ and
+/// q̈_tree = P q̈, in the tree's workspace, projected as τ = Pᵀ τ_tree into data.*result
+/// (docs/transmissions.md). Out of line: models without mimic joints do not pay for it.
+template <Forces kForces, class Scalar, class Q, class V, class A>
+GEARDYN_NOINLINE const VectorX<Scalar>& newtonEulerOnTree(const Model<Scalar>& model, Data<Scalar>& data,
+                                                          const Eigen::MatrixBase<Q>& q, const Eigen::MatrixBase<V>& dq,
+                                                          const Eigen::MatrixBase<A>& ddq,
+                                                          const Wrenches<Scalar>* external, RotorModel rotor_model,
+                                                          VectorX<Scalar> Data<Scalar>::*result) {
+  Data<Scalar>& tree = data.tree[0];
+  newtonEuler<kForces>(model.tree(), tree, treeConfiguration(model, data, q), treeVelocity(model, dq, data.tree_v),
+                       treeVelocity(model, ddq, data.tree_a), external, rotor_model, tree.*result);
+  return reduceForces(model, tree.*result, data.*result);
 }
 
 template <class Scalar> void checkWrenches(const Model<Scalar>& model, const Wrenches<Scalar>& external, const char* function) {
@@ -183,13 +230,12 @@ const VectorX<Scalar>& rnea(const Model<Scalar>& model, Data<Scalar>& data, cons
                             const Eigen::MatrixBase<V>& dq, const Eigen::MatrixBase<A>& ddq,
                             RotorModel rotor_model = RotorModel::Complete) {
   detail::checkMotion(model, data, q, dq, ddq, "rnea");
+  const Wrenches<Scalar>* none = nullptr;
   if (model.hasMimicJoints()) {
-    rnea(model.tree(), data.tree[0], detail::treeConfiguration(model, data, q), detail::treeVelocity(model, dq, data.tree_v),
-         detail::treeVelocity(model, ddq, data.tree_a), rotor_model);
-    return detail::reduceForces(model, data.tree[0].tau, data.tau);
+    return detail::newtonEulerOnTree<detail::Forces::kAll>(model, data, q, dq, ddq, none, rotor_model,
+                                                           &Data<Scalar>::tau);
   }
-  return detail::newtonEuler<detail::Forces::kAll>(model, data, q, dq, ddq,
-                                                   static_cast<const Wrenches<Scalar>*>(nullptr), rotor_model, data.tau);
+  return detail::newtonEuler<detail::Forces::kAll>(model, data, q, dq, ddq, none, rotor_model, data.tau);
 }
 
 /// Inverse dynamics as above, with external wrenches acting on the links (column i-1:
@@ -202,9 +248,8 @@ const VectorX<Scalar>& rnea(const Model<Scalar>& model, Data<Scalar>& data, cons
   detail::checkMotion(model, data, q, dq, ddq, "rnea");
   detail::checkWrenches(model, external, "rnea");
   if (model.hasMimicJoints()) {
-    rnea(model.tree(), data.tree[0], detail::treeConfiguration(model, data, q), detail::treeVelocity(model, dq, data.tree_v),
-         detail::treeVelocity(model, ddq, data.tree_a), external, rotor_model);
-    return detail::reduceForces(model, data.tree[0].tau, data.tau);
+    return detail::newtonEulerOnTree<detail::Forces::kAll>(model, data, q, dq, ddq, &external, rotor_model,
+                                                           &Data<Scalar>::tau);
   }
   return detail::newtonEuler<detail::Forces::kAll>(model, data, q, dq, ddq, &external, rotor_model, data.tau);
 }
@@ -217,13 +262,12 @@ const VectorX<Scalar>& nonlinearEffects(const Model<Scalar>& model, Data<Scalar>
                                         const Eigen::MatrixBase<V>& dq, RotorModel rotor_model = RotorModel::Complete) {
   const auto zero = VectorX<Scalar>::Zero(model.nv());
   detail::checkMotion(model, data, q, dq, zero, "nonlinearEffects");
+  const Wrenches<Scalar>* none = nullptr;
   if (model.hasMimicJoints()) {
-    nonlinearEffects(model.tree(), data.tree[0], detail::treeConfiguration(model, data, q),
-                     detail::treeVelocity(model, dq, data.tree_v), rotor_model);
-    return detail::reduceForces(model, data.tree[0].nle, data.nle);
+    return detail::newtonEulerOnTree<detail::Forces::kAll>(model, data, q, dq, zero, none, rotor_model,
+                                                           &Data<Scalar>::nle);
   }
-  return detail::newtonEuler<detail::Forces::kAll>(model, data, q, dq, zero,
-                                                   static_cast<const Wrenches<Scalar>*>(nullptr), rotor_model, data.nle);
+  return detail::newtonEuler<detail::Forces::kAll>(model, data, q, dq, zero, none, rotor_model, data.nle);
 }
 
 /// C(q, q̇) q̇: the velocity terms of eq 19 alone (Coriolis, centrifugal and, in the
@@ -235,14 +279,12 @@ const VectorX<Scalar>& velocityTerms(const Model<Scalar>& model, Data<Scalar>& d
                                      const Eigen::MatrixBase<V>& dq, RotorModel rotor_model = RotorModel::Complete) {
   const auto zero = VectorX<Scalar>::Zero(model.nv());
   detail::checkMotion(model, data, q, dq, zero, "velocityTerms");
+  const Wrenches<Scalar>* none = nullptr;
   if (model.hasMimicJoints()) {
-    velocityTerms(model.tree(), data.tree[0], detail::treeConfiguration(model, data, q),
-                  detail::treeVelocity(model, dq, data.tree_v), rotor_model);
-    return detail::reduceForces(model, data.tree[0].velocity_terms, data.velocity_terms);
+    return detail::newtonEulerOnTree<detail::Forces::kMotion>(model, data, q, dq, zero, none, rotor_model,
+                                                              &Data<Scalar>::velocity_terms);
   }
-  return detail::newtonEuler<detail::Forces::kMotion>(model, data, q, dq, zero,
-                                                      static_cast<const Wrenches<Scalar>*>(nullptr), rotor_model,
-                                                      data.velocity_terms);
+  return detail::newtonEuler<detail::Forces::kMotion>(model, data, q, dq, zero, none, rotor_model, data.velocity_terms);
 }
 
 /// g(q) of eq 18: the generalised forces that hold the manipulator at rest at q. A
@@ -252,14 +294,13 @@ template <class Scalar, class Q>
 const VectorX<Scalar>& gravity(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q) {
   detail::checkData(model, data, "gravity");
   detail::checkConfiguration(model, q, "gravity");
-  if (model.hasMimicJoints()) {
-    gravity(model.tree(), data.tree[0], detail::treeConfiguration(model, data, q));
-    return detail::reduceForces(model, data.tree[0].g, data.g);
-  }
   const auto zero = VectorX<Scalar>::Zero(model.nv());
-  return detail::newtonEuler<detail::Forces::kGravity>(model, data, q, zero, zero,
-                                                       static_cast<const Wrenches<Scalar>*>(nullptr),
-                                                       RotorModel::Rigid, data.g);
+  const Wrenches<Scalar>* none = nullptr;
+  if (model.hasMimicJoints()) {
+    return detail::newtonEulerOnTree<detail::Forces::kGravity>(model, data, q, zero, zero, none, RotorModel::Rigid,
+                                                               &Data<Scalar>::g);
+  }
+  return detail::newtonEuler<detail::Forces::kGravity>(model, data, q, zero, zero, none, RotorModel::Rigid, data.g);
 }
 
 }  // namespace geardyn

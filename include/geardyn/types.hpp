@@ -18,6 +18,10 @@
 /// more of them inline makes g++ stop inlining Eigen's own small functions in the larger
 /// loops (aba became 40 % slower when every spatial helper was).
 #define GEARDYN_INLINE EIGEN_ALWAYS_INLINE
+/// Keeps a path the common case does not take (the rows of general rotors, the mimic
+/// joints' tree) out of the recursion that branches to it: inlined, it costs that recursion
+/// registers and a larger stack frame on every call (bench/README.md, "Traps").
+#define GEARDYN_NOINLINE EIGEN_DONT_INLINE
 
 namespace geardyn {
 
