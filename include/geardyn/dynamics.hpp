@@ -38,16 +38,16 @@ template <class Scalar> void solveByCholesky(MatrixX<Scalar>& factor, VectorX<Sc
 /// entry of its row but a riding first one, B += I_m,r (γ_r γ_rᵀ + γ_r a_rᵀ + a_r γ_rᵀ) over
 /// those entries, a_r = J_ω,Mᵀ z_m,r (Complete only) over the columns of the mount M and its
 /// ancestors (docs/transmissions.md). O(Σ_r |row_r| depth(M)); nothing for one-entry rows
-/// on joints without a second rotor.
+/// on joints without a second rotor (the rotors off Model::generalRotors()).
 template <class Scalar>
-void addUnriddenSpins(const Model<Scalar>& model, Data<Scalar>& data, RotorModel rotor_model) {
+GEARDYN_NOINLINE void addUnriddenSpins(const Model<Scalar>& model, Data<Scalar>& data, RotorModel rotor_model) {
   const auto& joints = model.jointRecords();
   const auto& entries = model.couplingEntries();
   MatrixX<Scalar>& B = data.mass_matrix;
   const Matrix6X<Scalar>& S = data.motion_subspace;
-  for (const RotorRecord<Scalar>& rotor : model.rotorRecords()) {
+  for (const int r : model.generalRotors()) {
+    const RotorRecord<Scalar>& rotor = model.rotorRecords()[r];
     const int begin = rotor.entries_begin + (rotor.rides ? 1 : 0);
-    if (begin == rotor.entries_end) continue;
     for (int e = begin; e < rotor.entries_end; ++e) {
       const CouplingEntry<Scalar>& entry = entries[e];
       // γ_e γ_f I_m with every entry f, the riding first one both ways.
@@ -71,6 +71,10 @@ void addUnriddenSpins(const Model<Scalar>& model, Data<Scalar>& data, RotorModel
   }
 }
 
+template <class Scalar, class Q>
+const MatrixX<Scalar>& massMatrixOnTree(const Model<Scalar>& model, Data<Scalar>& data, const Eigen::MatrixBase<Q>& q,
+                                        RotorModel rotor_model);
+
 }  // namespace detail
 
 /// B(q), the inertia matrix of eqs 13–14, of the chosen rotor model: the composite
@@ -87,11 +91,7 @@ const MatrixX<Scalar>& massMatrix(const Model<Scalar>& model, Data<Scalar>& data
   const int n = model.jointCount();
   detail::checkData(model, data, "massMatrix");
   detail::checkConfiguration(model, q, "massMatrix");
-  if (model.hasMimicJoints()) {
-    massMatrix(model.tree(), data.tree[0], detail::treeConfiguration(model, data, q), rotor_model);
-    detail::reduceMatrix(model, data.tree[0].mass_matrix, data.mass_matrix, true, true);
-    return data.mass_matrix;
-  }
+  if (model.hasMimicJoints()) return detail::massMatrixOnTree(model, data, q, rotor_model);
   const auto& joints = model.jointRecords();
   const auto& rotors = model.rotorRecords();
   MatrixX<Scalar>& B = data.mass_matrix;
@@ -166,9 +166,21 @@ const MatrixX<Scalar>& massMatrix(const Model<Scalar>& model, Data<Scalar>& data
     // Add the subtree of i to its parent's composite body, about the parent's origin.
     if (joint.parent > 0) data.composite[joint.parent] += composite.toParent(data.rotation[i], data.translation[i]);
   }
-  if (rotor_model != RotorModel::Rigid) detail::addUnriddenSpins(model, data, rotor_model);
+  if (rotor_model != RotorModel::Rigid && !model.generalRotors().empty()) detail::addUnriddenSpins(model, data, rotor_model);
   return B;
 }
+
+namespace detail {
+/// With mimic joints: B = Pᵀ B_tree P from the tree's workspace (docs/transmissions.md).
+/// Out of line: models without mimic joints do not pay for it.
+template <class Scalar, class Q>
+GEARDYN_NOINLINE const MatrixX<Scalar>& massMatrixOnTree(const Model<Scalar>& model, Data<Scalar>& data,
+                                                         const Eigen::MatrixBase<Q>& q, RotorModel rotor_model) {
+  massMatrix(model.tree(), data.tree[0], treeConfiguration(model, data, q), rotor_model);
+  reduceMatrix(model, data.tree[0].mass_matrix, data.mass_matrix, true, true);
+  return data.mass_matrix;
+}
+}  // namespace detail
 
 /// Forward dynamics q̈ = B(q)⁻¹ (τ − h(q, q̇)) of eq 19, with B from massMatrix, h from
 /// nonlinearEffects and B's Cholesky factor (data.mass_matrix_factor). O(n³) for the
