@@ -3,6 +3,7 @@
 #include "reference/random_robot.hpp"
 #include "support/random_case.hpp"
 #include "support/from_reference.hpp"
+#include "support/wrist.hpp"
 
 #include <geardyn/geardyn.hpp>
 #include <gtest/gtest.h>
@@ -211,22 +212,10 @@ TEST(Allocation, CoupledRotorsAndMimicJointsAllocateNothing) {
 
 // The motor torque map, once made, on a differential with a third motor in parallel.
 TEST(Allocation, MotorTorqueMapAllocatesNothing) {
-  geardyn::ModelBuilder<double> builder;
-  geardyn::Inertial<double> link;
-  link.mass = 1;
-  link.inertia = Eigen::Matrix3d::Identity() * 0.01;
-  builder.addJoint(geardyn::JointType::Revolute, 0, {}, Eigen::Vector3d::UnitZ(), link, "pitch");
-  builder.addJoint(geardyn::JointType::Revolute, 1, {}, Eigen::Vector3d::UnitY(), link, "roll");
-  for (const std::vector<geardyn::CouplingTerm<double>>& row :
-       {std::vector<geardyn::CouplingTerm<double>>{{1, 9.7}, {2, 9.7}}, {{1, 9.7}, {2, -9.7}}, {{2, 40.0}}}) {
-    geardyn::Rotor<double> rotor;
-    rotor.axial_inertia = rotor.transverse_inertia = 1e-4;
-    rotor.mount = 0;
-    rotor.center = Eigen::Vector3d(0, 0, -0.1);
-    rotor.axis = Eigen::Vector3d::UnitZ();
-    rotor.coupling = row;
-    builder.addRotor(rotor);
-  }
+  geardyn::ModelBuilder<double> builder = geardyn_test::wrist();
+  builder.addRotor(geardyn_test::rowRotor({{1, 9.7}, {2, 9.7}}));
+  builder.addRotor(geardyn_test::rowRotor({{1, 9.7}, {2, -9.7}}));
+  builder.addRotor(geardyn_test::rowRotor({{2, 40.0}}));
   const auto model = builder.build();
   geardyn::MotorTorqueMap<double> motor_torques(model);
   const Eigen::Vector2d tau(3.0, -1.0);

@@ -6,6 +6,7 @@
 #include "support/from_reference.hpp"
 #include "support/random_case.hpp"
 #include "support/relative_error.hpp"
+#include "support/wrist.hpp"
 
 #include <geardyn/geardyn.hpp>
 #include <gtest/gtest.h>
@@ -21,6 +22,8 @@ using geardyn::RotorModel;
 using geardyn_test::RandomCase;
 using geardyn_test::RefMode;
 using geardyn_test::relativeError;
+using geardyn_test::rowRotor;
+using geardyn_test::wrist;
 
 const int kRandomModels = geardyn_test::randomModels(100);
 constexpr double kTolerance = 1e-9;
@@ -274,28 +277,6 @@ TEST(Coupled, FurtherRotorsAreNamedAndFollowTheJointsBlocks) {
     EXPECT_EQ(model.rotors()[r].name, "rotor" + std::to_string(r + 1)) << "the default name";
   }
   EXPECT_EQ(further, model.parameterCount());
-}
-
-// A two-joint wrist: joint 1 on the base, joint 2 on link 1, both about z, unit links.
-geardyn::ModelBuilder<double> wrist() {
-  geardyn::ModelBuilder<double> builder;
-  geardyn::Inertial<double> link;
-  link.mass = 1;
-  link.inertia = Eigen::Matrix3d::Identity() * 0.01;
-  builder.addJoint(geardyn::JointType::Revolute, 0, {}, Eigen::Vector3d::UnitZ(), link, "pitch");
-  builder.addJoint(geardyn::JointType::Revolute, 1, {}, Eigen::Vector3d::UnitY(), link, "roll");
-  return builder;
-}
-
-geardyn::Rotor<double> rowRotor(std::vector<geardyn::CouplingTerm<double>> row) {
-  geardyn::Rotor<double> rotor;
-  rotor.axial_inertia = 1e-4;
-  rotor.transverse_inertia = 1e-4;
-  rotor.mount = 0;
-  rotor.center = Eigen::Vector3d(0, 0, -0.1);
-  rotor.axis = Eigen::Vector3d::UnitZ();
-  rotor.coupling = std::move(row);
-  return rotor;
 }
 
 TEST(Coupled, MotorTorquesOfADifferentialAreWorkedByHand) {
