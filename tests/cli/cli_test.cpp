@@ -820,6 +820,46 @@ TEST_F(Cli, BundledPandaFingersTorquesAreTheIndependentJointsByVirtualWork) {
   EXPECT_EQ(ignored.out, run({"torques", model_path, states}).out);
 }
 
+// The bundled Barrett WAM (docs/models.md): `info` lists the shoulder differential's rows,
+// and `torques --motor-torques` on its trajectory writes one tau:<rotor> column per motor
+// whose virtual work through Γ (libbarrett's j2mp as rows) is the joint torques that plain
+// `torques` writes for the same rows: Γᵀ τ_m = τ.
+TEST_F(Cli, BundledWamMotorTorquesDoTheJointTorquesVirtualWork) {
+  const std::string model_path = modelPath("wam7"), states = trajectoryPath("wam7");
+  const geardyn::Model<double> model = geardyn::urdf::loadFile(model_path);
+  ASSERT_EQ(model.nv(), 7);
+  ASSERT_EQ(model.rotors().size(), 7u);
+  const Outcome info = run({"info", model_path});
+  ASSERT_EQ(info.status, 0) << info.err;
+  for (const auto& rotor : model.rotors()) {
+    if (rotor.coupling.size() < 2) continue;
+    EXPECT_NE(info.out.find(rotor.name + " "), std::string::npos) << rotor.name;
+    EXPECT_NE(info.out.find(model.jointName(rotor.coupling[0].joint) + ":"), std::string::npos);
+  }
+  const Outcome joints = run({"torques", model_path, states});
+  const Outcome motors = run({"torques", "--motor-torques", model_path, states});
+  ASSERT_EQ(joints.status, 0) << joints.err;
+  ASSERT_EQ(motors.status, 0) << motors.err;
+  const std::vector<Strings> tau = splitCsv(joints.out), tau_m = splitCsv(motors.out);
+  ASSERT_EQ(tau.size(), tau_m.size());
+  ASSERT_GT(tau.size(), 100u);
+  Strings expected_header{"t"};
+  for (const auto& rotor : model.rotors()) expected_header.push_back("tau:" + rotor.name);
+  ASSERT_EQ(tau_m[0], expected_header);
+  const Eigen::MatrixXd gamma = geardyn::couplingMatrix(model);
+  double worst = 0;
+  for (std::size_t r = 1; r < tau.size(); ++r) {
+    Eigen::VectorXd joint_torques(7), motor_torques(7);
+    for (int k = 0; k < 7; ++k) {
+      joint_torques[k] = toDouble(tau[r].at(k + 1));
+      motor_torques[k] = toDouble(tau_m[r].at(k + 1));
+    }
+    worst = std::max(worst, (gamma.transpose() * motor_torques - joint_torques).cwiseAbs().maxCoeff() /
+                                std::max(1.0, joint_torques.cwiseAbs().maxCoeff()));
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
 
 TEST_F(Cli, EachOfSeveralErrorsOnALineOfItsOwn) {
   const std::string model = file("two.urdf", R"(<?xml version="1.0"?>
